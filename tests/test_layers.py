@@ -22,7 +22,7 @@ LAYERS: tuple[tuple[str, ...], ...] = (
     ("simulation",),
     ("analysis", "batch"),  # linear analysis beside simulation; the batch engine above it
     ("sweep", "envelope", "assumptions"),  # on the batch engine
-    ("sizing",),
+    ("sizing", "sizing_custom"),  # parts designed to specification beside the sizing
     ("catalog",),
     ("design",),
     ("io",),  # reads and writes files only

@@ -10,11 +10,12 @@ from types import SimpleNamespace
 import pytest
 
 from hydsize.catalog import load_catalog
+from hydsize.catalog.select import select_design
 from hydsize.checks import Check
 from hydsize.errors import InputError
 from hydsize.examples import example_text
 from hydsize.io.requirements_file import parse_requirements
-from hydsize.requirements import Tolerances
+from hydsize.requirements import ROLES, Tolerances
 from hydsize.search.candidates import candidate_designs, relative_miss, role_candidates
 from hydsize.search.controller import (
     GAIN_RESOLUTION,
@@ -209,12 +210,13 @@ def test_relative_miss() -> None:
 
 
 def test_thesis_candidates_near_misses_and_pruning_counts() -> None:
-    """Bundled catalogues: the Parker 3810041 is only a near miss (2.771 bar vs 2.75 bar,
-    0.8 %, docs/catalogs.md); the valves rated ≈ 38 L/min (10 gpm at 1000 psi, 38 L/min at
-    70 bar) miss the K_v band by ≈ 9 % (4.9), and the two smallest misses are kept."""
+    """Bundled catalogues, catalogue parts only: the Parker 3810041 is only a near miss
+    (2.771 bar vs 2.75 bar, 0.8 %, docs/catalogs.md); the valves rated ≈ 38 L/min (10 gpm at
+    1000 psi, 38 L/min at 70 bar) miss the K_v band by ≈ 9 % (4.9), and the two smallest
+    misses are kept; every adequate part is in its pool (no cap)."""
     req, _ = thesis_requirements()
     cat = load_catalog()
-    pools = role_candidates(req, cat)
+    pools = role_candidates(req, cat, custom=False)
     res = {c.part.id: c for c in pools["reservoir"]}
     assert res["parker-3810041"].kind == "near"
     assert res["parker-3810041"].miss == pytest.approx(0.0077, abs=5e-4)
@@ -226,12 +228,53 @@ def test_thesis_candidates_near_misses_and_pruning_counts() -> None:
     assert valves["moog-g772-19lpm"] in ("pass", "unknown")  # the selection's choice
     assert valves["moog-760-5gpm"] in ("pass", "unknown")  # next closest K_v (4.9)
     assert "moog-760-1gpm" not in valves  # misses its band by far more than 10 %
-    assert all(len(v) <= 4 + 2 for v in pools.values())
-    designs, counts, unmet = candidate_designs(req, cat)
+    sel = select_design(req, cat, custom=False)
+    for role, pool in pools.items():  # every adequate part, and at most 2 near misses
+        adequate = {e.part.id for e in sel.roles[role].candidates if e.adequate}
+        assert {c.part.id for c in pool if c.kind != "near"} == adequate, role
+        assert sum(c.kind == "near" for c in pool) <= 2
+    designs, counts, unmet = candidate_designs(req, cat, custom=False)
     assert "reservoir" in unmet and "2.75 bar" in unmet["reservoir"]
+    # one cylinder passes: the space is the product of the pools
+    assert len(pools["cylinder"]) == 1
     assert counts["combinations"] == math.prod(len(v) for v in pools.values())
-    assert len(designs) == counts["combinations"] - counts["pruned_static"] - counts["pruned_cap"]
     assert all(not d.static_passed for d in designs)  # every design has the near-miss reservoir
+    assert counts["evaluated"] == len(designs) + counts["pruned_static"]  # only what it gave
+
+
+@pytest.mark.parametrize("objective", ["power", "size"])
+def test_stream_takes_the_designs_in_the_objectives_order(objective: str) -> None:
+    """The best-first walk of the index lattice yields the designs in the order of the
+    objective's static key, exactly as sorting every combination would: checked against
+    the brute-force product on a space small enough to evaluate whole (cylinder, pump and
+    reservoir pinned; every valve, relief valve and accumulator combined)."""
+    import itertools
+
+    from hydsize.catalog.select import evaluate_parts
+    from hydsize.search.candidates import CandidateDesign, CandidateStream, size_key, static_key
+
+    cat = load_catalog([ILLUSTRATIVE])
+    req = parse_requirements({**tomllib.loads(example_text("thesis")),
+                              "selection": {"pump": "rexroth-a10vo-53-18",
+                                            "reservoir": "illustrative-reservoir-5bar"}})
+    stream = CandidateStream(req, cat, objective=objective, custom=False)
+    got = [stream.key(d) for d in itertools.islice(iter(stream), 40)]
+    assert got == sorted(got)
+    pools = role_candidates(req, cat, custom=False)
+    everything = []
+    for combo in itertools.product(*(pools[r] for r in ROLES)):
+        parts = {r: c.part for r, c in zip(ROLES, combo, strict=True)}
+        sel = evaluate_parts(req, parts)
+        near = [c for _, c in sel.failures()]
+        if any(relative_miss(c) > 0.10 for c in near):
+            continue
+        d = CandidateDesign(0, parts, sel, SimpleNamespace(circuit=True), [], req.supply_pressure)  # type: ignore[arg-type]
+        everything.append((False,) + static_key(objective, len(near), d.installed_power(),
+                                                size_key(parts),
+                                                tuple(parts[r].id for r in ROLES)))
+    assert stream.counts["combinations"] == math.prod(len(v) for v in pools.values())
+    assert got == sorted(everything)[:40]
+    assert stream.counts["evaluated"] < stream.counts["combinations"]
 
 
 def test_candidates_are_deterministic() -> None:
@@ -241,6 +284,30 @@ def test_candidates_are_deterministic() -> None:
     b = [d.ids() for d in candidate_designs(req, cat)[0]]
     assert a == b
     assert any(d["reservoir"] == "illustrative-reservoir-5bar" for d in a)
+
+
+def test_settling_bound_by_hand_and_against_the_simulated_gains() -> None:
+    """The slew bound of a 50 mm step on the thesis's cylinder, by hand: at p_hi = 1.25 ×
+    70 bar the full-opening speed against F_L (4.6), v = K_edge √((p_hi − p_L)/2)/A with
+    the friction B·v in p_L; the bound (1 − 2 %)·x_st / v.  The 2.5 gpm valve's bound is
+    below the 0.798 s it settles in (tests/test_verify_cli.py), the 1 gpm valve's above
+    t_s = 1 s (no gain can settle it)."""
+    from hydsize.search.controller import BOUND_MARGIN, settling_time_bound
+
+    gpm = 3.785411784e-3 / 60
+    p = thesis_as_built_parameters()
+    for q, slow in ((2.5, False), (1.0, True)):
+        pp = p.replace(servo_valve={"rated_flow": q * gpm})
+        b = settling_time_bound(pp, 0.05)
+        k = math.sqrt(2.0) * pp.servo_valve.rated_flow / math.sqrt(pp.servo_valve.rated_pressure_drop)
+        area, f, bb = 1.58e-3, 6880.0, pp.cylinder.viscous_friction
+        v = 0.0
+        for _ in range(50):
+            v = k * math.sqrt((1.25 * 70e5 - (f + bb * v) / area) / 2.0) / area
+        assert b.slew_time == pytest.approx(0.98 * 0.05 / v, rel=1e-6)
+        assert b.exceeds(1.0) is slow
+    rule_valve = p.replace(servo_valve={"rated_flow": 2.5 * gpm})
+    assert BOUND_MARGIN * settling_time_bound(rule_valve, 0.05).time < 0.798
 
 
 # --------------------------------------------------------------------------- robustness

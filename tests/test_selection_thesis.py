@@ -101,7 +101,10 @@ def test_unknown_valve_frequency_is_reported_not_passed(thesis: DesignSelection)
     assert e.passed is None and e.adequate
 
 
-def test_thesis_fails_only_on_the_reservoir_rating(thesis: DesignSelection) -> None:
+def test_thesis_fails_only_on_the_reservoir_rating() -> None:
+    """Without parts designed to specification (``--no-custom``) the catalogues' only
+    reservoir fails the thesis's rating; docs/catalogs.md."""
+    thesis = select_design(thesis_requirements(), CATALOG, custom=False)
     assert thesis.passed is False
     failing = {r for r, rs in thesis.roles.items() if not rs.passed}
     assert failing == {"reservoir"}
@@ -112,6 +115,22 @@ def test_thesis_fails_only_on_the_reservoir_rating(thesis: DesignSelection) -> N
     assert "2.771 bar" in rs.diagnosis and "2.75 bar" in rs.diagnosis
     # the fixes: rating / p_S = 2.75/70 = 0.03929; rating / A_ratio = 2.75 × 48/1.9 = 69.47 bar
     assert "area ratio ≤ 0.03929" in rs.diagnosis and "≤ 69.47 bar" in rs.diagnosis
+
+
+def test_thesis_gets_a_reservoir_designed_to_specification(thesis: DesignSelection) -> None:
+    """With custom parts (the default) the reservoir role no catalogue part fills gets a
+    bootstrap reservoir designed to specification: A_S/A_T = p_T/p_S = 2.8/70 = 0.04
+    exactly (3.38), rated 1.25 × 70 bar × 0.04 = 3.5 bar (14 CFR 25.1435(c)(3)); the
+    catalogue's diagnosis says why."""
+    assert thesis.passed is True
+    rs = thesis.roles["reservoir"]
+    assert rs.chosen is not None and rs.chosen.custom
+    assert rs.chosen.get("high_pressure_area") / rs.chosen.get("low_pressure_area") == \
+        pytest.approx(0.04, rel=1e-9)
+    assert rs.chosen.get("max_reservoir_pressure") == pytest.approx(3.5e5, rel=1e-9)
+    assert "2.771 bar" in rs.custom_reason and "designed to a procurement" in rs.rule
+    j = thesis.to_json()["reservoir"]
+    assert j["custom"] is True and j["specification"]["standard"].startswith("SAE AS5586")
 
 
 def test_as_built_fails_naming_kv_band_and_reservoir_rating(as_built: DesignSelection) -> None:

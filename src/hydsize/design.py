@@ -258,6 +258,11 @@ def assemble_circuit(
         if est is not None:
             put(sec, fld, est.value, est.provenance(part.id), est.plausible, est.rule)
 
+    res = parts.get("reservoir")
+    if res is not None and res.custom and "initial_fill" in res.specification:
+        put("reservoir", "initial_fill", res.specification["initial_fill"],
+            f"part {res.id}: specification initial_fill, the level of the simulated state "
+            "over the maximum volume (designed to specification, hydsize.sizing_custom)")
     cyl = parts.get("cylinder")
     if cyl is not None and "piston_area" not in values.get("cylinder", {}):
         put("cylinder", "piston_area", s.cylinder_area, "sizing: the chosen cylinder's area")

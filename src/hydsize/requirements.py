@@ -153,6 +153,14 @@ class Requirements:
     cylinder_bore, cylinder_rod : float | None
         Bore D and rod d [m] to size with when no cylinder part is selected (``[cylinder]
         bore``, ``rod``; the analogue of ``cylinder_area``).
+    reservoir_high_pressure_bore : float | None
+        High-pressure piston bore d_S [m] of a bootstrap reservoir designed to specification
+        (``[reservoir] high_pressure_bore``); None: the thesis's Parker 3810041's
+        (:data:`hydsize.sizing_custom.DEFAULT_HIGH_PRESSURE_AREA`).
+    reservoir_leakage_allowance : float | None
+        Fluid [m³] a reservoir designed to specification holds for the leakage between two
+        servicings (``[reservoir] leakage_allowance``); None: 10 % of the circuit's fluid
+        (:data:`hydsize.sizing_custom.LEAKAGE_ALLOWANCE_FRACTION`).
     """
 
     max_step: float
@@ -195,6 +203,8 @@ class Requirements:
     cylinder_bore: float | None = None
     cylinder_rod: float | None = None
     accumulator_charging_temperature: float = 293.15
+    reservoir_high_pressure_bore: float | None = None
+    reservoir_leakage_allowance: float | None = None
 
     def __post_init__(self) -> None:
         for f in fields(self):

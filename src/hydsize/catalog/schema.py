@@ -20,7 +20,12 @@ Bookkeeping keys of a part (not data):
 ``notes``
     free text;
 ``family``
-    on a part ordered from a family (:func:`order_cylinder`), the family's id.
+    on a part ordered from a family (:func:`order_cylinder`), the family's id;
+``custom``, ``specification``
+    ``custom = true`` marks a part hydsize designed to a procurement specification where no
+    catalogue part fits (a bootstrap reservoir, an accumulator; :mod:`hydsize.catalog.custom`,
+    docs/catalogs.md "Parts designed to specification"); ``specification`` holds its
+    standard and every value with its rule, checked for consistency on every read.
 
 A cylinder *family* is ordered in any stroke of its range (``stroke_min`` … ``stroke_max``)
 and has no fixed ``stroke``; its ``type_code`` carries ``{stroke}`` where the ordering
@@ -215,7 +220,7 @@ REQUIRED: dict[str, tuple[str, ...]] = {
 #: Bookkeeping keys (not data) every part table may carry; the first five are required.
 META_REQUIRED = ("id", "manufacturer", "series", "type_code", "source")
 META_KEYS = META_REQUIRED + ("role", "description", "derived", "assumed", "sources", "notes",
-                             "family")
+                             "family", "custom", "specification")
 
 FIELDS: Mapping[str, Mapping[str, FieldSpec]] = MappingProxyType(
     {role: MappingProxyType({f.name: f for f in specs}) for role, specs in _ROLE_FIELDS.items()}
@@ -282,6 +287,11 @@ class Part:
     sources: Mapping[str, str] = field(default_factory=dict, hash=False)
     notes: str = ""
     family: str = ""  #: id of the family this part was ordered from ("" otherwise)
+    #: designed by hydsize to a procurement specification (not a catalogue part)
+    custom: bool = False
+    #: the specification's values in SI (key → value) of a custom part
+    #: (:mod:`hydsize.catalog.custom`); the table as written is in :attr:`raw`
+    specification: Mapping[str, float] = field(default_factory=dict, hash=False)
 
     def get(self, name: str) -> float | None:
         """SI value of quantity ``name`` [its FieldSpec unit], None when the part lacks it.
@@ -466,6 +476,19 @@ def parse_part(
     sources = _notes_table(table, "sources", the_role, present, file, where)
 
     _check_role(the_role, data, file, where, table)
+    custom = table.get("custom", False)
+    if not isinstance(custom, bool):
+        raise _err("not a boolean", file, where, "custom", value=custom,
+                   expected="true for a part designed to specification, or no key")
+    spec_values: dict[str, float] = {}
+    if custom or "specification" in table:
+        from hydsize.catalog.custom import parse_specification
+
+        if not custom:
+            raise _err("a specification belongs to a custom part", file, where,
+                       "specification", expected="custom = true with it, or no specification")
+        spec_values = parse_specification(the_role, table.get("specification"), data, file,
+                                          where)
 
     raw = dict(table)
     raw.setdefault("role", the_role)
@@ -475,6 +498,7 @@ def parse_part(
         data=MappingProxyType(data), derived=MappingProxyType(derived),
         raw=MappingProxyType(raw), origin=file, assumed=MappingProxyType(assumed),
         sources=MappingProxyType(sources), notes=meta["notes"], family=meta["family"],
+        custom=custom, specification=MappingProxyType(spec_values),
     )
 
 

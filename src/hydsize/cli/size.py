@@ -82,6 +82,12 @@ def size_cmd(
                                  "settles the worst step within (1 − margin)·t_s, e.g. "
                                  "\"50 %\" [-] (default 20 %).")
     ] = None,
+    no_custom: Annotated[
+        bool, typer.Option("--no-custom", help="Use catalogue parts only: a role no catalogue "
+                           "part fills stays unmet (exit 1 with the diagnosis) instead of "
+                           "getting a reservoir or accumulator designed to a procurement "
+                           "specification (docs/catalogs.md).")
+    ] = False,
 ) -> None:
     """Size the system and select its parts (docs/model.md §2: ω_n, v_max, p_L, A_e, q, K_v, ...).
 
@@ -103,12 +109,12 @@ def size_cmd(
     cat = _catalog(catalog)
     if verify:
         _size_verify(req, raw, name, cat, output, json_out, objective, scenario or [], jobs,
-                     scheduler, settling_margin, strict)
+                     scheduler, settling_margin, strict, custom=not no_custom)
     elif objective != "power" or scenario or jobs is not None or scheduler is not None \
             or settling_margin is not None:
         raise InputError("--objective, --scenario, --jobs, --scheduler and --settling-margin "
                          "need --verify", key="--verify", hint="Add --verify")
-    built = build_design(req, raw, name, cat)
+    built = build_design(req, raw, name, cat, custom=not no_custom)
     sel = built.selection
     evaluations = {role: rs.evaluation for role, rs in sel.roles.items()}
     unknown = [f"{role}.{c.name}" for role, ev in evaluations.items() if ev is not None
@@ -151,7 +157,8 @@ def size_cmd(
 def _size_verify(req: Requirements, raw: dict[str, Any], name: str, cat: Catalog,
                  output: Path | None, json_out: bool, objective: str, scenarios: list[str],
                  jobs: int | None, scheduler: str | None,
-                 settling_margin: str | None = None, strict: bool = False) -> None:
+                 settling_margin: str | None = None, strict: bool = False,
+                 custom: bool = True) -> None:
     """``size --verify`` (docs/verify.md): search, verify, rank; exit 0 or 1."""
     from hydsize.batch import BatchInterrupted, make_executor, stop_executor
     from hydsize.io.design_file import write_design
@@ -171,7 +178,8 @@ def _size_verify(req: Requirements, raw: dict[str, Any], name: str, cat: Catalog
     try:
         kwargs: dict[str, Any] = dict(objective=objective, extra_scenarios=extra,
                                       scenario_key="--scenario",
-                                      executor=executor, settling_margin=margin)
+                                      executor=executor, settling_margin=margin,
+                                      custom=custom)
         if not json_out and sys.stderr.isatty():
             from rich.progress import Progress
 

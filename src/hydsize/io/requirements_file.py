@@ -77,6 +77,16 @@ REQUIREMENT_KEYS: tuple[Key, ...] = (
         low=1e5, high=1e8),
     Key("reservoir", "pressure", "reservoir_pressure", "Pa", True,
         "target static reservoir pressure p_T, gauge (3.38)", '"2.8 bar"', low=1e3, high=1e7),
+    Key("reservoir", "high_pressure_bore", "reservoir_high_pressure_bore", "m", False,
+        "high-pressure piston bore d_S of a bootstrap reservoir designed to specification "
+        "(A_S = π/4·d_S², A_T = A_S·p_S/p_T)", '"40 mm"',
+        default="49.2 mm: the thesis's Parker 3810041 (A_S = 19 cm²), the only bootstrap "
+                "reservoir whose geometry is public", low=2e-3, high=0.5),
+    Key("reservoir", "leakage_allowance", "reservoir_leakage_allowance", "m**3", False,
+        "fluid a reservoir designed to specification holds for the external leakage between "
+        "two servicings", '"0.2 L"', default="10 % of the circuit's fluid outside the "
+                                            "reservoir (hydsize choice)",
+        allow_zero=True, high=1.0),
     Key("accumulator", "precharge_fraction", "accumulator_precharge_fraction", "1", True,
         "gas pre-charge as a fraction of the working pressure (thesis 0.7…0.9)", '"90 %"',
         low=0.05, high=0.99),

@@ -35,10 +35,15 @@ class BuiltDesign:
 
 
 def build_design(
-    req: Requirements, requirements_raw: Mapping[str, Any], source: str, catalog: Catalog
+    req: Requirements, requirements_raw: Mapping[str, Any], source: str, catalog: Catalog,
+    *, custom: bool = True,
 ) -> BuiltDesign:
-    """Size, select and assemble a design from requirements (no file written)."""
-    selection = select_design(req, catalog)
+    """Size, select and assemble a design from requirements (no file written).
+
+    ``custom``: a role no catalogue part fills gets a part designed to specification
+    (:mod:`hydsize.catalog.custom`; False: ``--no-custom``, the role stays unmet).
+    """
+    selection = select_design(req, catalog, custom=custom)
     parts, unmet = design_parts(selection)
     assembled = assemble_circuit(req, selection.sizing, selection.settings, parts, catalog)
     doc = design_document(requirements_raw=requirements_raw, requirements_source=source,

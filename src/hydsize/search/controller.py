@@ -181,6 +181,69 @@ def gain_rule(params: CircuitParameters, step: float, settling_time: float,
                     kv * area / k_q, kp_max, feasible)
 
 
+#: Highest supply pressure a design operates at, as a multiple of its system pressure, for
+#: the settling bound (14 CFR 25.1435(c)(3)'s functional test at 1.25 × the design operating
+#: pressure; a relief valve's override at the pump's full flow stays below it — the thesis's
+#: DBD, 70 → 81 bar).
+BOUND_PRESSURE_FACTOR = 1.25
+#: The bound is taken this much lower again before it prunes a design (hydsize choice: the
+#: steady slew speed ignores the piston's transient, which a lightly damped hydraulic mode
+#: can make faster for a moment).
+BOUND_MARGIN = 0.9
+
+
+@dataclass(frozen=True)
+class SettlingBound:
+    """A lower bound of a design's worst settling time [s], before any simulation."""
+
+    time: float  #: the bound [s]
+    slew_time: float  #: (1 − band)·x_st over the valve's fastest slew, the slower direction
+    flow_time: float  #: the step's volume the pump and the accumulator cannot give sooner
+    how: str
+
+    def exceeds(self, settling_time: float) -> bool:
+        return BOUND_MARGIN * self.time > settling_time
+
+
+def settling_time_bound(params: CircuitParameters, step: float) -> SettlingBound:
+    """A lower bound of the worst step's settling time [s] (docs/verify.md §3), two ways:
+
+    * **slew**: the piston must travel (1 − band)·x_st to enter the band; it moves no faster
+      than the valve's full-opening speed against the load (D.2)–(D.3) at the highest
+      supply pressure p_hi = :data:`BOUND_PRESSURE_FACTOR` × the relief setting — the
+      slower direction counts, the worst step being the slower one;
+    * **flow**: the chamber that fills takes A·(1 − band)·x_st; only the pump (q_P) and the
+      accumulator (at most its gas volume V_0) deliver it, less what the oil's compression
+      gives back (V_c p_hi/β of the cylinder's oil).
+
+    A design whose bound, less :data:`BOUND_MARGIN`, exceeds t_s is not simulated: no gain
+    can make it settle in time.
+    """
+    cyl, sv, fl = params.cylinder, params.servo_valve, params.fluid
+    area_a, area_b = cyl.piston_area, cyl.rod_side_area
+    r = sv.flow_ratio
+    p_hi = BOUND_PRESSURE_FACTOR * params.relief_valve.cracking_pressure
+    edges = sv.edge_coefficients(fl.kinematic_viscosity)
+    f_ext = params.load.external_force
+    f_ret = (params.load.retraction_force if params.load.retraction == 1.0
+             else -params.load.external_force)
+    b = cyl.viscous_friction
+    travel = (1.0 - SETTLING_BAND) * step
+    v_ext = _slew_speed(edges.edge_a, p_hi, f_ext, b, area_a, area_b, r)
+    v_ret = _slew_speed(edges.edge_b, p_hi, f_ret, b, area_b, area_a, 1.0 / r)
+    slew = travel / min(v_ext, v_ret)
+    q_pump = params.pump.displacement * params.pump.speed
+    oil = (max(area_a, area_b) * cyl.stroke + 2.0 * (cyl.dead_volume
+                                                    + params.lines.cylinder_line_volume))
+    give = params.accumulator.gas_volume + oil * p_hi / fl.bulk_modulus
+    flow = max(0.0, max(area_a, area_b) * travel - give) / q_pump
+    how = (f"slew {slew:.3g} s: (1 − 2 %) × {step * 1e3:.4g} mm at the full-opening speed "
+           f"{min(v_ext, v_ret) * 1e3:.4g} mm/s (the slower direction, p_S ≤ "
+           f"{p_hi / 1e5:.4g} bar); flow {flow:.3g} s: what the pump and the accumulator "
+           "cannot give sooner")
+    return SettlingBound(max(slew, flow), slew, flow, how)
+
+
 def _settling(result: Any) -> float:
     """Worst settling time of a RunResult [s]; inf when a step never settled or it failed."""
     if result.status != "ok":

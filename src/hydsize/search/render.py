@@ -64,11 +64,7 @@ def render_search(result: SearchResult, console: Console, show: int = 10) -> Non
                   f"designs simulated ({result.simulations} simulations, "
                   f"{result.wall_time:.1f} s), {len(verified)} verified; objective "
                   f"{result.objective}; scenarios {', '.join(result.scenarios)}")
-    c = result.counts
-    console.print(f"candidates: {c.get('combinations', 0)} combinations, "
-                  f"{c.get('pruned_static', 0)} pruned (static failure beyond "
-                  f"{result.near_margin:.0%}), {c.get('pruned_cap', 0)} beyond the cap "
-                  "(docs/verify.md §3)")
+    console.print("candidates: " + counts_text(result))
     if verified:
         groups = _groups(verified)
         shown = [g[0] for g in groups[:show]]
@@ -142,6 +138,28 @@ def render_search(result: SearchResult, console: Console, show: int = 10) -> Non
             for f in o.failures:
                 miss = "" if not math.isfinite(f.miss) else f" (by {f.miss:.1%})"
                 console.print(f"   fails {escape(f.verdict)}{miss}: {escape(f.fix)}")
+
+
+def counts_text(result: SearchResult) -> str:
+    """The search's counts at each stage (docs/verify.md §3), one line."""
+    c = result.counts
+    parts = [f"{c.get('combinations', 0)} combinations",
+             f"{c.get('evaluated', 0)} evaluated in context",
+             f"{c.get('pruned_static', 0)} pruned (a static failure beyond "
+             f"{result.near_margin:.0%})",
+             f"{c.get('near', 0)} near misses held back",
+             f"{c.get('bounded', 0)} bounded (the settling bound above t_s)",
+             f"{c.get('simulated', 0)} simulated ({c.get('circuits', 0)} distinct circuits, "
+             f"{c.get('shared', 0)} shared)"]
+    if c.get("not_simulable"):
+        parts.append(f"{c['not_simulable']} not simulable")
+    if c.get("dominated"):
+        parts.append(f"{c['dominated']} dominated (ranked below the best verified ones by "
+                     f"the objective: not simulated)")
+    if c.get("capped"):
+        parts.append(f"stopped at the cap of simulated designs, {c.get('not_reached', 0)} "
+                     "not reached")
+    return ", ".join(parts) + " (docs/verify.md §3)"
 
 
 def _settling_cell(o: DesignOutcome, target: float) -> str:

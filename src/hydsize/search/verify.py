@@ -11,6 +11,7 @@ and every simulated verdict passes (unknown ones do not fail, as everywhere in h
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -25,17 +26,18 @@ from hydsize.ranges import DURATION
 from hydsize.requirements import ROLES, Requirements
 from hydsize.search.candidates import (
     MAX_DESIGNS,
-    MAX_PER_ROLE,
     NEAR_MISS_MARGIN,
     CandidateDesign,
-    candidate_designs,
+    CandidateStream,
 )
 from hydsize.search.controller import (
     SETTLING_MARGIN,
     GainRule,
     GainSearch,
+    SettlingBound,
     extension_overshoot,
     gain_rule,
+    settling_time_bound,
 )
 from hydsize.search.objective import check_objective, objective_value, sort_key
 from hydsize.search.robustness import Robustness, corners, estimate_extremes, summarise
@@ -383,6 +385,22 @@ def _cavitation_fix(v: float, lim: float, o: DesignOutcome, user_gain: bool) -> 
             "the load-aided stroke")
 
 
+#: Designs taken from the stream per round of gain searches (hydsize choice: their
+#: simulations run side by side; a constant, so that results never depend on the cores).
+WAVE = 8
+#: When nothing verifies, the nearest designs simulated for the diagnosis (hydsize choice).
+NEAREST_SIMULATED = 6
+
+
+def _bound_failure(bound: SettlingBound, t_s: float) -> Failure:
+    return Failure("bound:settling_time", bound.time, t_s, "s",
+                   abs(bound.time / t_s - 1.0),
+                   f"not simulated: no gain can settle it within t_s = {t_s:g} s, the worst "
+                   f"step needs at least {bound.time:.3g} s ({bound.how}; docs/verify.md §3): "
+                   "a servo valve with a larger rated flow, a larger pump or accumulator, or "
+                   "a higher supply pressure")
+
+
 def verify_designs(
     req: Requirements,
     catalog: Catalog,
@@ -394,13 +412,22 @@ def verify_designs(
     top: int = ROBUST_TOP,
     near_margin: float = NEAR_MISS_MARGIN,
     settling_margin: float = SETTLING_MARGIN,
-    max_per_role: int = MAX_PER_ROLE,
     max_designs: int = MAX_DESIGNS,
     on_result: Callable[[RunResult], None] | None = None,
     on_stage: Callable[[str], None] | None = None,
     scenario_key: str = "scenario",
+    custom: bool = True,
 ) -> SearchResult:
     """Search, verify and rank designs for ``req`` from ``catalog`` (docs/verify.md).
+
+    The candidates come in the order of the objective (:class:`CandidateStream`); a design
+    whose settling bound exceeds t_s is not simulated (:func:`settling_time_bound`); the
+    rest are simulated :data:`WAVE` at a time, designs with identical circuits sharing
+    their simulations.  For ``power`` and ``size`` the search stops once ``top`` designs of
+    distinct circuits verify: every later candidate ranks below them (*dominated*).  At most
+    ``max_designs`` designs are simulated.  When none verifies, the nearest designs (up to
+    :data:`NEAREST_SIMULATED`, near misses and bounded ones included) are simulated for the
+    diagnosis.
 
     Parameters
     ----------
@@ -416,9 +443,11 @@ def verify_designs(
     near_margin, settling_margin : float
         Near-miss margin of the static criteria [-]; settling-time margin of the gain
         search: the designed gain settles within (1 − margin)·t_s [-].
-
     scenario_key : str
         Where the extra scenarios came from, for messages (the CLI passes ``--scenario``).
+    custom : bool
+        A role no catalogue part fills gets a part designed to specification (False:
+        ``--no-custom``).
 
     Raises
     ------
@@ -437,9 +466,9 @@ def verify_designs(
         DURATION.check(sc.duration, key=scenario_key, shown=f"{sc.name}: {sc.duration:g} s")
     stage = on_stage or (lambda _s: None)
     stage("candidates")
-    cands, counts, unmet = candidate_designs(req, catalog, near_margin=near_margin,
-                                             max_per_role=max_per_role,
-                                             max_designs=max_designs)
+    stream = CandidateStream(req, catalog, objective=objective, near_margin=near_margin,
+                             custom=custom)
+    unmet = stream.unmet
     if "reservoir" in unmet:
         ratings = [r.get("max_reservoir_pressure") for r in catalog.parts("reservoir")]
         known = [r for r in ratings if r is not None]
@@ -450,110 +479,103 @@ def verify_designs(
                 f"of the catalogues' reservoirs ({max(known) / 1e5:.4g} bar)")
     runner = _Runner(executor, jobs, on_result)
     user_gain = req.proportional_gain is not None
+    search = _Search(req, runner, step, extra_scenarios, settling_margin, user_gain)
     outcomes: list[DesignOutcome] = []
-    groups: dict[str, list[DesignOutcome]] = {}
-    for c in cands:
-        limits = verification_limits(req, c.parts) if c.simulable else None
-        o = DesignOutcome(c, limits, req.settling_time, req.max_step)
-        outcomes.append(o)
-        if c.assembled.circuit is None:
-            o.failures.append(Failure(
-                "not_simulable", None, None, "", math.inf,
-                "the simulation needs parameters no part gives: "
-                + "; ".join(f"{k} ({why})" for k, why in c.assembled.missing.items())))
-            continue
-        assert limits is not None
-        o.fingerprint = _fingerprint(c.assembled.circuit, limits)
-        groups.setdefault(o.fingerprint, []).append(o)
-
-    if groups:  # a model alternative the simulator rejects is bad input: say so now
-        first = next(iter(groups.values()))[0].candidate.assembled.circuit
-        assert first is not None
-        corners(first, req.tolerances)
-
-    # controller: one gain search (or one run at the user's gain) per distinct circuit
-    stage(f"{len(cands)} candidate designs; gain search")
-    searches: dict[str, GainSearch] = {}
-    for key, members in groups.items():
-        circuit = members[0].candidate.assembled.circuit
-        assert circuit is not None
-        if user_gain:
-            k0 = circuit.controller.proportional_gain
-            searches[key] = GainSearch(k0, req.settling_time, k0)
-            searches[key].gain_max = k0
-            rule = None
-        else:
-            rule = gain_rule(circuit, req.max_step, req.settling_time, settling_margin)
-            stroke = circuit.cylinder.stroke
-            searches[key] = GainSearch(
-                rule.proportional_gain, rule.settling_target, rule.proportional_gain_max,
-                overshoot_max=SETTLING_BAND * req.max_step,
-                overshoot_of=lambda r, L=stroke: extension_overshoot(r, L, req.max_step))
-        for m in members:
-            m.rule = rule
+    held: list[CandidateDesign] = []  #: near misses and bounded designs, for a diagnosis
+    counts = {"near": 0, "bounded": 0, "not_simulable": 0}
+    seen: set[tuple[str, ...]] = set()
+    checked_models = False
+    it = iter(stream)
+    first = list(itertools.islice(it, WAVE))
+    # the selection's own design (hydsize size's choice) is always among the first simulated
+    own = next((c for c in first if stream.is_selection(c)), None)
+    if own is not None:
+        first.remove(own)
+        first.insert(0, own)
+    pending = iter(itertools.chain(first, it))
+    stopped = ""
     while True:
-        pending = [(key, s.next_gain()) for key, s in searches.items()]
-        pending = [(k, g) for k, g in pending if g is not None]
-        if not pending:
+        wave: list[DesignOutcome] = []
+        while len(wave) < WAVE and search.designs < max_designs:
+            c = next(pending, None)
+            if c is None:
+                break
+            ids = tuple(c.parts[r].id for r in ROLES)
+            if ids in seen:
+                continue
+            seen.add(ids)
+            if c.near:
+                counts["near"] += 1
+                held.append(c)
+                continue
+            o = _outcome(req, c)
+            if c.assembled.circuit is None:
+                counts["not_simulable"] += 1
+                outcomes.append(o)
+                continue
+            bound = settling_time_bound(c.assembled.circuit, req.max_step)
+            if bound.exceeds(req.settling_time):
+                counts["bounded"] += 1
+                o.failures.append(_bound_failure(bound, req.settling_time))
+                outcomes.append(o)
+                held.append(c)
+                continue
+            wave.append(o)
+        if not wave:
             break
-        specs = []
-        for key, g in pending:
-            m0 = groups[key][0]
-            circuit = m0.candidate.assembled.circuit
-            assert circuit is not None and g is not None
-            specs.append(dict(params=circuit.replace(controller={"proportional_gain": g}),
-                              scenario=step, limits=m0.limits))
-        results = runner(specs)
-        for (key, g), res in zip(pending, results, strict=True):
-            assert g is not None
-            searches[key].update(g, res)
-            if user_gain:
-                searches[key].done = True
+        if not checked_models:  # a model alternative the simulator rejects is bad input
+            corners(wave[0].candidate.assembled.require_circuit(), req.tolerances)
+            checked_models = True
+        stage(f"{search.designs + len(wave)} candidate designs; gain search")
+        search.run(wave)
+        outcomes += wave
+        verified = {o.fingerprint for o in outcomes if o.results and _verifies(o, user_gain)}
+        if objective != "margin" and len(verified) >= max(1, top):
+            stopped = "dominated"
+            break
+        if search.designs >= max_designs:
+            stopped = "cap"
+            break
+    if not any(o.results and _verifies(o, user_gain) for o in outcomes):
+        # nothing verifies: simulate the nearest designs, near misses and bounded ones
+        # included, for the diagnosis
+        diag: list[DesignOutcome] = []
+        bounded = {id(o.candidate): o for o in outcomes if not o.results}
+        for c in held + list(itertools.islice(pending, NEAREST_SIMULATED)):
+            if len(diag) >= NEAREST_SIMULATED:
+                break
+            if c.assembled.circuit is None:
+                continue
+            if id(c) in bounded:
+                o = bounded.pop(id(c))
+            else:
+                o = _outcome(req, c)
+                outcomes.append(o)
+            o.failures = []
+            diag.append(o)
+        if diag:
+            if not checked_models:
+                corners(diag[0].candidate.assembled.require_circuit(), req.tolerances)
+            stage(f"no design verified; {len(diag)} nearest designs simulated")
+            search.run(diag)
 
-    # the final gain on the further scenarios
-    stage(f"{len(cands)} candidate designs; further scenarios")
-    specs, where = [], []
-    for key, s in searches.items():
-        m0 = groups[key][0]
-        circuit = m0.candidate.assembled.circuit
-        assert circuit is not None
-        for sc in extra_scenarios:
-            specs.append(dict(params=circuit.replace(controller={"proportional_gain": s.gain}),
-                              scenario=sc, limits=m0.limits))
-            where.append((key, sc.name))
-    extra: dict[str, dict[str, RunResult]] = {}
-    for (key, name), res in zip(where, runner(specs), strict=True):
-        extra.setdefault(key, {})[name] = res
-
-    for key, members in groups.items():
-        s = searches[key]
-        for m in members:
-            circuit = m.candidate.assembled.circuit
-            assert circuit is not None
-            m.proportional_gain = s.gain
-            m.gain_cap = s.cap
-            m.gain_cap_reason = ", ".join(s.cap_reasons.get(s.cap, [])) if s.cap else ""
-            m.integral_gain = circuit.controller.integral_gain
-            m.gain_how = ("requirements [controller] proportional_gain (given; only verified)"
-                          if user_gain else s.how())
-            m.results = {"step": s.result} | extra.get(key, {})
     for o in outcomes:
         o.failures = _static_failures(o.candidate) + o.failures
         if o.results:
             o.failures += _sim_failures(o, user_gain)
 
     key_fn = sort_key(objective)
-    verified = sorted((o for o in outcomes if o.verified), key=key_fn)
+    verified_list = sorted((o for o in outcomes if o.verified), key=key_fn)
     rest = sorted((o for o in outcomes if not o.verified),
                   key=lambda o: (not o.results, o.nearness(), key_fn(o)))
-    ranked = verified + rest
+    ranked = verified_list + rest
 
     # robustness of the best verified designs: the first `top` distinct circuits in rank
     # order; designs that simulate identically share their runs
     simulated = sum(1 for o in outcomes if o.results)
-    stage(f"{simulated} candidate designs simulated, {len(verified)} verified; robustness")
+    stage(f"{simulated} candidate designs simulated, {len(verified_list)} verified; robustness")
     chosen: list[DesignOutcome] = []
-    for o in verified:
+    for o in verified_list:
         if len(chosen) >= max(0, top):
             break
         if all(o.fingerprint != c.fingerprint for c in chosen):
@@ -573,11 +595,116 @@ def verify_designs(
     for fp, res in zip(owners, results, strict=True):
         by_owner.setdefault(fp, []).append(res)
     summaries = {fp: summarise(rs, [r.values for r in rs]) for fp, rs in by_owner.items()}
-    for o in verified:
+    for o in verified_list:
         o.robustness = summaries.get(o.fingerprint)
 
+    sim_designs = sum(1 for o in outcomes if o.results)
+    counts = dict(stream.counts) | counts | {
+        "simulated": sim_designs,
+        "circuits": search.circuits,
+        "shared": sim_designs - search.circuits,
+        "dominated": stream.remaining if stopped == "dominated" else 0,
+        "not_reached": stream.remaining if stopped != "dominated" else 0,
+        "capped": int(stopped == "cap"),
+    }
     return SearchResult(ranked, objective, ["step"] + names, counts, runner.count,
                         time.perf_counter() - t0, near_margin, settling_margin, unmet)
+
+
+def _outcome(req: Requirements, c: CandidateDesign) -> DesignOutcome:
+    limits = verification_limits(req, c.parts) if c.simulable else None
+    o = DesignOutcome(c, limits, req.settling_time, req.max_step)
+    if c.assembled.circuit is None:
+        o.failures.append(Failure(
+            "not_simulable", None, None, "", math.inf,
+            "the simulation needs parameters no part gives: "
+            + "; ".join(f"{k} ({why})" for k, why in c.assembled.missing.items())))
+    else:
+        assert limits is not None
+        o.fingerprint = _fingerprint(c.assembled.circuit, limits)
+    return o
+
+
+def _verifies(o: DesignOutcome, user_gain: bool) -> bool:
+    """Whether a simulated design passes every static criterion and every verdict."""
+    return not o.candidate.near and not _sim_failures(o, user_gain)
+
+
+class _Search:
+    """The gain searches of the designs simulated so far, one per distinct circuit: a
+    design whose circuit was searched before (or in the same round) shares its runs."""
+
+    def __init__(self, req: Requirements, runner: _Runner, step: Scenario,
+                 extra: Sequence[Scenario], settling_margin: float, user_gain: bool) -> None:
+        self.req, self.runner, self.step, self.extra = req, runner, step, extra
+        self.settling_margin, self.user_gain = settling_margin, user_gain
+        self.done: dict[str, tuple[GainSearch, GainRule | None, dict[str, RunResult]]] = {}
+        self.designs = 0  #: designs simulated (their own runs or shared ones)
+
+    @property
+    def circuits(self) -> int:
+        return len(self.done)
+
+    def run(self, wave: Sequence[DesignOutcome]) -> None:
+        req = self.req
+        self.designs += len(wave)
+        new: dict[str, tuple[GainSearch, GainRule | None, DesignOutcome]] = {}
+        for o in wave:
+            key = o.fingerprint
+            if key in self.done or key in new:
+                continue
+            circuit = o.candidate.assembled.require_circuit()
+            if self.user_gain:
+                k0 = circuit.controller.proportional_gain
+                s = GainSearch(k0, req.settling_time, k0)
+                s.gain_max = k0
+                rule = None
+            else:
+                rule = gain_rule(circuit, req.max_step, req.settling_time, self.settling_margin)
+                stroke = circuit.cylinder.stroke
+                s = GainSearch(
+                    rule.proportional_gain, rule.settling_target, rule.proportional_gain_max,
+                    overshoot_max=SETTLING_BAND * req.max_step,
+                    overshoot_of=lambda r, L=stroke: extension_overshoot(r, L, req.max_step))
+            new[key] = (s, rule, o)
+        while True:
+            pending = [(k, g) for k, (s, _r, _o) in new.items() if (g := s.next_gain()) is not None]
+            if not pending:
+                break
+            specs = []
+            for k, g in pending:
+                o = new[k][2]
+                circuit = o.candidate.assembled.require_circuit()
+                specs.append(dict(params=circuit.replace(controller={"proportional_gain": g}),
+                                  scenario=self.step, limits=o.limits))
+            for (k, g), res in zip(pending, self.runner(specs), strict=True):
+                s = new[k][0]
+                s.update(g, res)
+                if self.user_gain:
+                    s.done = True
+        specs, where = [], []
+        for k, (s, _r, o) in new.items():
+            circuit = o.candidate.assembled.require_circuit()
+            for sc in self.extra:
+                specs.append(dict(params=circuit.replace(controller={"proportional_gain": s.gain}),
+                                  scenario=sc, limits=o.limits))
+                where.append((k, sc.name))
+        extra: dict[str, dict[str, RunResult]] = {}
+        for (k, name), res in zip(where, self.runner(specs), strict=True):
+            extra.setdefault(k, {})[name] = res
+        for k, (s, rule, _o) in new.items():
+            self.done[k] = (s, rule, {"step": s.result} | extra.get(k, {}))
+        for o in wave:
+            s, rule, results = self.done[o.fingerprint]
+            circuit = o.candidate.assembled.require_circuit()
+            o.rule = rule
+            o.proportional_gain = s.gain
+            o.gain_cap = s.cap
+            o.gain_cap_reason = ", ".join(s.cap_reasons.get(s.cap, [])) if s.cap else ""
+            o.integral_gain = circuit.controller.integral_gain
+            o.gain_how = ("requirements [controller] proportional_gain (given; only verified)"
+                          if self.user_gain else s.how())
+            o.results = dict(results)
 
 
 def parts_summary(o: DesignOutcome) -> str:

@@ -169,12 +169,42 @@ def _finish(ctx: SelectionContext, roles: dict[str, RoleSelection], notes: list[
     return DesignSelection(ctx.sizing, roles, passed, settings, notes)
 
 
-def select_design(req: Requirements, catalog: Catalog) -> DesignSelection:
+def _with_custom(role: str, rs: RoleSelection, ctx: SelectionContext,
+                 chosen: Mapping[str, Part | None]) -> RoleSelection:
+    """``rs`` with a part designed to specification where no catalogue part passes
+    (:mod:`hydsize.catalog.custom`): evaluated by the same criteria and chosen when none of
+    them fails; otherwise ``rs`` itself, the custom part's failures added to its diagnosis."""
+    from hydsize.catalog import custom
+
+    if rs.chosen is not None or rs.pinned:
+        return rs
+    parts = {r: p for r, p in chosen.items() if p is not None}
+    part = (custom.design_accumulator(ctx.req, ctx.sizing) if role == "accumulator"
+            else custom.design_reservoir(ctx.req, ctx.sizing, parts))
+    e = ROLE_MODULES[role].evaluate(part, ctx)
+    reason = rs.diagnosis
+    if not e.adequate:
+        why = "; ".join(f"{c.name}: {e.fixes.get(c.name, c.description)}" for c in e.failed)
+        return RoleSelection(role, None, False, rs.rule, rs.candidates + [e],
+                             rs.diagnosis + f"\na {role} designed to specification would "
+                             f"fail too ({part.id}: {why})", ranking=rs.ranking)
+    rule = (f"designed to a procurement specification (docs/catalogs.md \"Parts designed to "
+            f"specification\"): no catalogue {role} passes; otherwise: {rs.rule}")
+    return RoleSelection(role, part, False, rule, rs.candidates + [e], "",
+                         ranking=[part.id], custom_reason=reason)
+
+
+def select_design(req: Requirements, catalog: Catalog, *, custom: bool = True) -> DesignSelection:
     """Choose one part per role from ``catalog`` for ``req`` (docs/model.md §2).
 
     Order: cylinder (sizing then runs with its area), pump (displacement set), servo valve,
     relief valve, accumulator, reservoir; the pump is then re-evaluated against the chosen
     reservoir's static pressure (its inlet criterion first uses the required p_T).
+
+    With ``custom`` (the default), a role in which no catalogue part passes — the
+    accumulator or the reservoir, not pinned — gets a part designed to a procurement
+    specification (:mod:`hydsize.catalog.custom`), chosen when it passes every criterion;
+    ``custom=False`` (``--no-custom``) leaves the role unmet with the diagnosis.
 
     Raises
     ------
@@ -208,18 +238,24 @@ def select_design(req: Requirements, catalog: Catalog) -> DesignSelection:
         ctx.pump = roles["pump"].chosen
         ctx.pump_displacement = None if ctx.pump is None else pump_setting(ctx.pump, ctx)
 
+    def pick(role: str) -> None:
+        roles[role] = _select_role(role, pools[role], pins[role], ctx)
+        if custom and role in ("accumulator", "reservoir"):
+            roles[role] = _with_custom(role, roles[role], ctx,
+                                       {r: rs.chosen for r, rs in roles.items()})
+
     pick_pump()
     for role in ("servo_valve", "relief_valve", "accumulator", "reservoir"):
         if role == "accumulator":
             ctx.size_accumulator_hold(roles["servo_valve"].chosen)
-        roles[role] = _select_role(role, pools[role], pins[role], ctx)
+        pick(role)
     if pins["reservoir"] is None and roles["reservoir"].chosen is not None:
         ctx.reservoir = roles["reservoir"].chosen
         before = ctx.pump.id if ctx.pump else None
         pick_pump()
         if (ctx.pump.id if ctx.pump else None) != before:
             for role in ("relief_valve", "reservoir"):
-                roles[role] = _select_role(role, pools[role], pins[role], ctx)
+                pick(role)
             ctx.reservoir = roles["reservoir"].chosen
     return _finish(ctx, roles, notes)
 

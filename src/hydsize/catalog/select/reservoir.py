@@ -69,8 +69,20 @@ def _stroke_check(part: Part, ctx: SelectionContext) -> Check:
     volume over its whole stroke, ΔV/(A_T − A_S), within half the reservoir's stroke (it
     starts half full, ``reservoir.initial_fill``); unknown when the part gives no stroke."""
     a_t, a_s = part.get("low_pressure_area"), part.get("high_pressure_area")
-    travel = ctx.sizing.differential_volume / (a_t - a_s)  # type: ignore[operator]
     stroke = part.get("stroke")
+    if part.custom and "maximum_volume" in part.specification and stroke is not None:
+        # designed to specification: its stroke holds the specification's maximum fluid
+        # volume, the differential volume and the simulated level included
+        from hydsize.sizing_custom import SPEC_TOLERANCE
+
+        need = part.specification["maximum_volume"] / (a_t - a_s)  # type: ignore[operator]
+        # the file's 12 significant figures may round the stroke below the exact need
+        return at_most("reservoir_stroke", need / (1.0 + SPEC_TOLERANCE), stroke, "m",
+                       "designed to specification: the bootstrap-piston travel for the "
+                       "specification's maximum fluid volume V_max / (A_T − A_S) ≤ its stroke "
+                       "(the differential volume, the accumulator's fluid, the thermal "
+                       "expansion and the leakage allowance)")
+    travel = ctx.sizing.differential_volume / (a_t - a_s)  # type: ignore[operator]
     return at_most("reservoir_stroke", travel, None if stroke is None else 0.5 * stroke, "m",
                    "bootstrap-piston travel for the cylinder's differential volume (A_A − A_B)·L "
                    "/ (A_T − A_S) ≤ half the reservoir's stroke (it starts half full)"

@@ -91,6 +91,8 @@ class RoleSelection:
     settings: dict[str, float] = field(default_factory=dict)
     #: ids of the adequate candidates in the order of the role's choice rule (best first)
     ranking: list[str] = field(default_factory=list)
+    #: why the chosen part was designed to specification: the catalogue's diagnosis
+    custom_reason: str = ""
 
     @property
     def evaluation(self) -> Evaluation | None:
@@ -123,9 +125,14 @@ class RoleSelection:
             "settings": dict(self.settings),
             "candidates": [
                 {"id": c.part.id, "passed": c.passed,
-                 "failed": [k.name for k in c.failed], "unknown": [k.name for k in c.unknown]}
+                 "failed": [k.name for k in c.failed], "unknown": [k.name for k in c.unknown],
+                 "custom": c.part.custom}
                 for c in self.candidates
             ],
+            "custom": bool(self.chosen is not None and self.chosen.custom),
+            "specification": (dict(self.chosen.raw["specification"])  # type: ignore[call-overload]
+                              if self.chosen is not None and self.chosen.custom else None),
+            "custom_reason": self.custom_reason,
         }
 
 
