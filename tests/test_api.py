@@ -27,7 +27,8 @@ API_DOC = ROOT / "docs" / "api.md"
 
 @pytest.fixture(scope="module")
 def thesis() -> hydsize.Design:
-    return hydsize.size(hydsize.example("thesis"))
+    # catalogue parts only: the library's view of the CLI's --no-custom
+    return hydsize.size(hydsize.example("thesis"), custom=False)
 
 
 def _doc_blocks() -> list[str]:
@@ -90,7 +91,7 @@ def test_public_names_and_lazy_loading() -> None:
 
 
 def test_size_matches_the_cli_json(thesis: hydsize.Design) -> None:
-    cli = CliRunner().invoke(app, ["size", "--example", "thesis", "--json"])
+    cli = CliRunner().invoke(app, ["size", "--example", "thesis", "--json", "--no-custom"])
     assert cli.exit_code == 1, cli.output  # the selection fails on the reservoir (issue 7: 1)
     expected = json.loads(cli.stdout)
     # the CLI's exit-status keys (issue 7) are not part of the library's Design

@@ -18,7 +18,7 @@ def run(*args: str):  # type: ignore[no-untyped-def]
 
 
 def test_size_example_json_has_public_keys() -> None:
-    r = run("size", "--example", "thesis", "--json")
+    r = run("size", "--example", "thesis", "--json", "--no-custom")
     assert r.exit_code == 1, r.stderr  # no bundled reservoir is rated for 2.77 bar (README)
     out = json.loads(r.stdout)
     assert out["passed"] is False
@@ -32,7 +32,7 @@ def test_size_example_json_has_public_keys() -> None:
 
 def test_size_table_shows_formula_numbers() -> None:
     r = run("size", "--example", "thesis")
-    assert r.exit_code == 1, r.stderr
+    assert r.exit_code == 0, r.stderr  # a reservoir designed to specification
     for eq in ("(4.1)", "(4.4)", "(4.8)", "(4.9)", "(3.38)"):
         assert eq in r.stdout
 

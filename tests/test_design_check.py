@@ -90,14 +90,16 @@ def test_check_as_built_fails_on_kv_band_and_reservoir_rating(as_built_design: P
 
 
 def test_check_thesis_names_exactly_what_cannot_be_met() -> None:
-    """hydsize's own selection for the thesis: only the reservoir rating cannot be met by any
-    bundled reservoir (the only one is the Parker 3810041, 2.75 bar)."""
+    """hydsize's own selection for the thesis: no bundled reservoir can meet the rating (the
+    only one is the Parker 3810041, 2.75 bar), so the design has a reservoir designed to
+    specification, and every criterion of the design passes or is unknown."""
     r = run("check", "--example", "thesis", "--json")
-    assert r.exit_code == 1
+    assert r.exit_code == 0, r.stdout
     out = json.loads(r.stdout)
     failed = [(role, c["name"]) for role, v in out["selection"].items() for c in v["checks"]
               if c["passed"] is False]
-    assert failed == [("reservoir", "reservoir_rating")]
+    assert failed == []
+    assert out["selection"]["reservoir"]["id"].startswith("custom-reservoir-")
     assert out["selection"]["servo_valve"]["id"] == "moog-g772-19lpm"  # passes (4.9)
 
 
@@ -274,7 +276,7 @@ def test_design_with_a_part_lacking_the_rated_value_a_rule_needs(tmp_path: Path)
     req = tmp_path / "req.toml"
     req.write_text(example_text("thesis") + '\n[selection]\npump = "x-pump-9"\n')
     d = tmp_path / "d.toml"
-    r = run("size", str(req), "--catalog", str(user), "-o", str(d))
+    r = run("size", str(req), "--catalog", str(user), "-o", str(d), "--no-custom")
     assert r.exit_code == 1, r.stderr
     assert "simulation.pump.suction_port_area" in r.stdout.replace("\n", "")
     r = run("simulate", str(d))

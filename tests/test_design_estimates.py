@@ -31,7 +31,9 @@ def run(*args: str):  # type: ignore[no-untyped-def]
 @pytest.fixture(scope="module")
 def design(tmp_path_factory: pytest.TempPathFactory) -> Path:
     f = tmp_path_factory.mktemp("e") / "design.toml"
-    r = run("size", "--example", "thesis", "-o", str(f))
+    # catalogue parts only: the Parker 3810041 and its estimates (a reservoir designed to
+    # specification has its own, tests/test_custom_parts.py)
+    r = run("size", "--example", "thesis", "-o", str(f), "--no-custom")
     assert r.exit_code == 1 and f.exists()  # the reservoir rating fails (README)
     return f
 
@@ -156,7 +158,7 @@ def test_estimates_and_assumed_defaults_both_reach_the_ledger() -> None:
     from hydsize.components.reservoir import PISTON_MASS_RANGE, estimated_piston_mass
 
     raw = tomllib.loads(example_text("thesis"))
-    built = build_design(parse_requirements(raw), raw, "thesis", load_catalog())
+    built = build_design(parse_requirements(raw), raw, "thesis", load_catalog(), custom=False)
     a = built.assembled
     assert "spring_stiffness" in a.ranges["relief_valve"]
     assert "spring_stiffness" in a.estimated["relief_valve"]

@@ -56,7 +56,9 @@ def test_reservoir_follows_the_area_ratio_in_both_designs(runs) -> None:  # type
     for built, res in runs.values():
         m = res.metrics
         r, se = res.parameters.reservoir, res.parameters.reservoir_seals
-        assert built.parts["reservoir"].id == "parker-3810041"
+        # the as-built Parker 3810041 (pinned), and for the thesis a reservoir designed to
+        # specification, A_S/A_T = p_T/p_S exactly (no catalogue reservoir is rated for it)
+        assert built.parts["reservoir"].custom or built.parts["reservoir"].id == "parker-3810041"
         f_s = se.breakaway_ratio * seal_coulomb_force(se, r, m["system_pressure_max"].value,
                                                       m["reservoir_pressure_max"].value)
         assert abs(m["reservoir_pressure_mean"].value - m["reservoir_pressure_static"].value) \

@@ -1,5 +1,7 @@
 """The bundled single-rod example (`hydsize example spoiler`): it sizes, simulates, and
-`size --verify` says exactly why it does not verify (issue 17; README "The bundled examples").
+`size --verify --no-custom` says exactly why it does not verify with catalogue parts only (issue
+17; README "The bundled examples"; with a reservoir designed to specification it verifies,
+tests/test_examples_verify.py).
 
 The requirements are illustrative (src/hydsize/examples/spoiler.toml names what they rest
 on).  The outcome asserted here follows from the bundled catalogues: the only bootstrap
@@ -40,7 +42,8 @@ def test_example_is_bundled_and_reads_as_a_differential_cylinder() -> None:
 @pytest.fixture(scope="module")
 def sized(tmp_path_factory: pytest.TempPathFactory):  # type: ignore[no-untyped-def]
     out = tmp_path_factory.mktemp("spoiler") / "design.toml"
-    r = run("size", "--example", "spoiler", "-o", str(out), "--json")
+    # catalogue parts only (--no-custom): the Parker 3810041 is the closest reservoir
+    r = run("size", "--example", "spoiler", "-o", str(out), "--json", "--no-custom")
     return r, out
 
 
@@ -76,7 +79,7 @@ def test_the_written_design_simulates(sized) -> None:  # type: ignore[no-untyped
 
 def test_verify_says_why_not_with_the_bundled_catalogues(tmp_path: Path) -> None:
     r = run("size", "--example", "spoiler", "--verify", "--jobs", "1", "-o",
-            str(tmp_path / "d.toml"))
+            str(tmp_path / "d.toml"), "--no-custom")
     assert r.exit_code == 1
     text = " ".join(r.output.split())
     assert "no reservoir in the catalogues passes its static criteria" in text

@@ -84,7 +84,7 @@ def test_design_file_requirements_get_the_same_rules(tmp_path: Path) -> None:
     import tomli_w
 
     d = tmp_path / "d.toml"
-    assert runner.invoke(app, ["size", "--example", "thesis", "-o", str(d)]).exit_code == 1
+    assert runner.invoke(app, ["size", "--example", "thesis", "-o", str(d)]).exit_code == 0
     doc = tomllib.loads(d.read_text())
     doc["requirements"]["reservoir"]["pressure"] = "70 bar"
     d.write_text(tomli_w.dumps(doc))

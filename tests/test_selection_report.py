@@ -25,7 +25,7 @@ def console() -> Console:
 
 
 def test_render_selection_shows_choice_table_rule_and_diagnosis() -> None:
-    sel = select_design(thesis_requirements(), CATALOG)
+    sel = select_design(thesis_requirements(), CATALOG, custom=False)
     con = console()
     render_selection(sel, con, CATALOG)
     out = con.export_text()

@@ -51,16 +51,17 @@ def loop(tmp_path_factory: pytest.TempPathFactory) -> tuple[dict[str, Any], Path
 
 
 def test_bundled_catalogues_cannot_verify_the_thesis() -> None:
-    """The only bundled reservoir (Parker 3810041, 2.75 bar) is below the 2.771 bar static
-    pressure of the thesis (70 bar × 0.03958, (3.38)): exit 1, saying exactly that."""
-    r = run("size", "--example", "thesis", "--verify", "--jobs", "1")
+    """Catalogue parts only (--no-custom): the only bundled reservoir (Parker 3810041,
+    2.75 bar) is below the 2.771 bar static pressure of the thesis (70 bar × 0.03958,
+    (3.38)): exit 1, saying exactly that."""
+    r = run("size", "--example", "thesis", "--verify", "--jobs", "1", "--no-custom")
     assert r.exit_code == 1, r.stderr
     text = " ".join(r.stdout.split())
     assert "no reservoir in the catalogues passes" in text
     assert "2.771 bar above the rating 2.75 bar" in text
     assert "target reservoir pressure p_T = 2.8 bar is itself above the highest rating" in text
     assert "no design verifies" in text and "parker-3810041" in text
-    rj = run("size", "--example", "thesis", "--verify", "--jobs", "1", "--json")
+    rj = run("size", "--example", "thesis", "--verify", "--jobs", "1", "--json", "--no-custom")
     v = json.loads(rj.stdout)["verification"]
     assert v["verified"] is False and v["designs"] == []
     assert "reservoir" in v["unmet_roles"]
@@ -171,7 +172,8 @@ def test_slow_valve_needs_a_gain_near_its_stability_bound(tmp_path: Path) -> Non
     settles the worst step within (1 − 20 %)·1 s lies close below the stability bound
     K_P,max = K_v,max·A/K_q0 the rule starts from (docs/verify.md §2).  Regression values
     (this model: the relief's spring chamber drained to T holds p_S ≈ 3 bar higher, issue
-    19): 2484 V/m of the bound's 3221 V/m, 0.798 s."""
+    19; the bound's K_ce the slope of the laminar leakage law the valve follows): 2450 V/m
+    of the bound's 3178 V/m, 0.799 s."""
     pins = {"servo_valve": "moog-760-2.5gpm", "reservoir": "illustrative-reservoir-5bar",
             "pump": "rexroth-a10vo-53-18", "relief_valve": THESIS_RELIEF,
             "accumulator": THESIS_ACCUMULATOR}
@@ -180,8 +182,8 @@ def test_slow_valve_needs_a_gain_near_its_stability_bound(tmp_path: Path) -> Non
     assert rj.exit_code == 0, rj.stdout
     d = json.loads(rj.stdout)["verification"]["designs"][0]
     how = d["controller"]["how"]
-    assert "from the rule's 3221 V/m" in how
-    assert d["controller"]["proportional_gain"] == pytest.approx(2484.0, rel=0.02)
+    assert "from the rule's 3178 V/m" in how
+    assert d["controller"]["proportional_gain"] == pytest.approx(2450.0, rel=0.02)
     assert 0.7 < d["metrics"]["step"]["settling_time"]["value"] <= 0.8
 
 
@@ -241,8 +243,8 @@ def test_verify_options_need_verify(tmp_path: Path) -> None:
 
 def test_check_verify_without_verification_table(tmp_path: Path) -> None:
     out = tmp_path / "plain.toml"
-    # the thesis's own selection fails on the reservoir rating: exit 1, the design is written
-    assert run("size", "--example", "thesis", "-o", str(out)).exit_code == 1
+    # the thesis's own selection (a reservoir designed to specification): exit 0, written
+    assert run("size", "--example", "thesis", "-o", str(out)).exit_code == 0
     r = run("check", str(out), "--verify")
     assert r.exit_code == 2 and "no [verification] table" in " ".join(r.stderr.split())
 

@@ -25,8 +25,8 @@ ROOT = Path(__file__).resolve().parents[1]
 #: (arguments of `hydsize`, allowed exit codes, a check on the JSON output or None)
 SMOKE: list[tuple[list[str], set[int], str | None]] = [
     (["--version"], {0}, None),
-    # the thesis's selection fails on the reservoir rating: exit 1 (issue 7's scheme)
-    (["size", "--example", "thesis", "--json"], {1}, "size"),
+    # the thesis's selection passes with a reservoir designed to specification: exit 0
+    (["size", "--example", "thesis", "--json"], {0}, "size"),
     (["check", "--example", "thesis-as-built", "--json"], {1}, "check"),
     (["catalog", "list", "--json"], {0}, "catalog"),
     (["catalog", "show", "moog-760c262a"], {0}, None),

@@ -219,7 +219,9 @@ def read_requirements(path: StrPath) -> RequirementsFile:
 
 
 def example(name: str = "thesis") -> RequirementsFile:
-    """A bundled example's requirements: ``"thesis"``, ``"thesis-as-built"`` or ``"spoiler"``."""
+    """A bundled example's requirements (``hydsize example --help`` lists them: ``"thesis"``,
+    ``"thesis-as-built"``, ``"spoiler"``, ``"light-jet-aileron"``, ``"uav-rudder"``,
+    ``"nose-wheel-steering"``)."""
     import tomllib
 
     from hydsize.examples import example_text
@@ -494,7 +496,8 @@ def _scenario(scenario: str | StrPath | Scenario, max_step: float) -> Scenario:
 
 
 def size(requirements: RequirementsFile | StrPath,
-         catalogs: Catalog | Sequence[StrPath] | None = None) -> Design:
+         catalogs: Catalog | Sequence[StrPath] | None = None, *,
+         custom: bool = True) -> Design:
     """Size the system and select its parts (``hydsize size``; docs/model.md §2).
 
     Parameters
@@ -504,6 +507,10 @@ def size(requirements: RequirementsFile | StrPath,
     catalogs : Catalog | sequence of paths, optional
         User catalogue files or folders added to the bundled ones (``--catalog``), or a
         :class:`~hydsize.catalog.Catalog` from :func:`load_catalog`.
+    custom : bool
+        A reservoir or accumulator role no catalogue part fills gets a part designed to a
+        procurement specification (docs/catalogs.md "Parts designed to specification");
+        False: catalogue parts only (``--no-custom``).
 
     The design is complete even when no part meets a role (the closest candidate is used;
     :attr:`Design.passed` is then False and :attr:`Design.unmet_roles` names the roles).
@@ -518,7 +525,7 @@ def size(requirements: RequirementsFile | StrPath,
     req = requirements if isinstance(requirements, RequirementsFile) else \
         read_requirements(requirements)
     cat = _as_catalog(catalogs)
-    built = build_design(req.values, req.tables, req.source, cat)
+    built = build_design(req.values, req.tables, req.source, cat, custom=custom)
     # through TOML and back, exactly as a written design file would be read (as the CLI)
     loaded = parse_design(tomllib.loads(tomli_w.dumps(built.document)), file=req.source)
     return Design(loaded, built=built, catalog=cat)

@@ -332,7 +332,7 @@ def reservoir_part(spec: ReservoirSpecification) -> Part:
         "role": "reservoir",
         "manufacturer": CUSTOM_MANUFACTURER,
         "series": "bootstrap reservoir designed by hydsize",
-        "type_code": (f"to specification: {spec.standard}; A_S/A_T = {ratio:.4g}, "
+        "type_code": (f"{spec.standard}; A_S/A_T = {ratio:.4g}, "
                       f"Ø{d_t * 1e3:.4g} / Ø{d_s * 1e3:.4g} mm × {stroke * 1e3:.4g} mm, "
                       f"rated {rating / 1e5:.4g} bar"),
         "description": ("NOT a catalogue part: a bootstrap reservoir designed by hydsize to a "
@@ -388,7 +388,7 @@ def accumulator_part(spec: AccumulatorSpecification) -> Part:
         "role": "accumulator",
         "manufacturer": CUSTOM_MANUFACTURER,
         "series": "accumulator designed by hydsize",
-        "type_code": (f"to specification: gas-charged accumulator, V_0 = {vol * 1e3:.4g} L, "
+        "type_code": (f"gas-charged accumulator, V_0 = {vol * 1e3:.4g} L, "
                       f"rated {rated / 1e5:.4g} bar, proof "
                       f"{v['proof_pressure'].value / 1e5:.4g} bar"),
         "description": ("NOT a catalogue part: an accumulator designed by hydsize to a "
@@ -441,3 +441,21 @@ def specification_rows(part: Part) -> list[tuple[str, str, str, str]]:
 def spec_values(spec: ReservoirSpecification | AccumulatorSpecification) -> dict[str, SpecValue]:
     """The values of a specification (for tests and reports)."""
     return dict(spec.values)
+
+
+def procurement_note(parts: Mapping[str, Part | None]) -> str:
+    """One plain sentence naming the parts of ``parts`` to be procured to specification
+    ("" when none is), for the console."""
+    custom = [(role, p) for role, p in parts.items() if p is not None and p.custom]
+    if not custom:
+        return ""
+    def standard(p: Part) -> str:
+        spec = p.raw.get("specification")
+        text = str(spec.get("standard", "")) if isinstance(spec, Mapping) else ""
+        return text.split(" (")[0]
+
+    items = "; ".join(f"{role} {p.id} ({standard(p)})" for role, p in custom)
+    return (f"to be procured to specification (no catalogue part fits; designed by hydsize, "
+            f"docs/catalogs.md \"Parts designed to specification\"): {items}; the "
+            "specification is in the design file ([parts.<role>.specification]) and in the "
+            "report's specification sheet")

@@ -364,6 +364,30 @@ def _parts_section(loaded: Any) -> Section:
     return sec
 
 
+def _specification_section(loaded: Any) -> Section | None:
+    """One specification sheet per part designed to specification (docs/report.md), None
+    when every part is a catalogue part."""
+    from hydsize.catalog.custom import specification_rows
+
+    custom = [loaded.parts[r] for r in ROLES
+              if loaded.parts.get(r) is not None and loaded.parts[r].custom]
+    if not custom:
+        return None
+    sec = Section("specification", "Parts to be procured to specification", [
+        "No catalogue part met the requirements in these roles: hydsize designed each to a "
+        "procurement specification (docs/catalogs.md \"Parts designed to specification\"). "
+        "Every value with the rule or source it follows; an estimated value with its range "
+        "(the robustness runs and the assumption ledger cover it)."])
+    for part in custom:
+        standard = str(part.raw.get("specification", {}).get("standard", ""))
+        rows = [[k, value, rule] for k, _desc, value, rule in specification_rows(part)]
+        sec.tables.append(Table(
+            ["value", "specified", "rule / source"], rows,
+            f"{ROLE_TITLES.get(part.role, part.role)} specification sheet: {part.id} — "
+            f"{standard}"))
+    return sec
+
+
 def _check_rows(checks: list[Check], value_text: Callable[[Check], str]) -> list[list[str]]:
     return [[c.name, value_text(c), _status(c.passed), c.description] for c in checks]
 
@@ -574,6 +598,9 @@ def build_report(loaded: Any, doc: Mapping[str, Any], catalog: Catalog, *,
     sections = [_requirements_section(loaded), _sizing_section(loaded)]
     sel_sec, _sel = _selection_section(loaded, catalog)
     sections += [sel_sec, _parts_section(loaded)]
+    spec_sec = _specification_section(loaded)
+    if spec_sec is not None:
+        sections.append(spec_sec)
     result = None
     msg = "not requested"
     if simulate:

@@ -178,6 +178,11 @@ def render_selection(sel: DesignSelection, console: Console,
         verdict.append("  (unknown, a failure under --strict: " + ", ".join(strict_unknown)
                        + ")")
     console.print(verdict)
+    from hydsize.catalog.custom import procurement_note
+
+    note = procurement_note({r: rs.chosen for r, rs in sel.roles.items()})
+    if note:
+        console.print(Text(note, style="bold yellow"))
 
 
 def _data_text(part: Part, name: str) -> str:
