@@ -271,7 +271,7 @@ def test_stream_takes_the_designs_in_the_objectives_order(objective: str) -> Non
         d = CandidateDesign(0, parts, sel, SimpleNamespace(circuit=True), [], req.supply_pressure)  # type: ignore[arg-type]
         everything.append((False,) + static_key(objective, len(near), d.installed_power(),
                                                 size_key(parts),
-                                                tuple(parts[r].id for r in ROLES)))
+                                                tuple(sorted((r, parts[r].id) for r in ROLES))))
     assert stream.counts["combinations"] == math.prod(len(v) for v in pools.values())
     assert got == sorted(everything)[:40]
     assert stream.counts["evaluated"] < stream.counts["combinations"]

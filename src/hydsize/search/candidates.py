@@ -141,7 +141,7 @@ def size_key(parts: dict[str, Part]) -> tuple[float, ...]:
 
 
 def static_key(objective: str, n_near: int, power: float, size: tuple[float, ...],
-               ids: tuple[str, ...]) -> tuple[Any, ...]:
+               ids: tuple[Any, ...]) -> tuple[Any, ...]:
     """The order in which the search takes the designs (smaller first): fewest near-miss
     failures, then the objective's static part — ``size``: smaller parts, then power;
     ``power`` and ``margin`` (whose margin needs the simulation): power, then smaller
@@ -302,7 +302,7 @@ class CandidateStream:
         n_near = (cyl.kind == "near") + sum(pools[j][i].kind == "near"
                                             for j, i in enumerate(index))
         power = self.req.supply_pressure * delivery(parts["pump"])
-        ids = tuple(parts[r].id for r in ROLES)
+        ids = tuple(sorted((r, parts[r].id) for r in ROLES))  # as objective.sort_key
         return (False,) + static_key(self.objective, n_near, power, size_key(parts), ids)
 
     def _push_raw(self, ci: int, index: tuple[int, ...]) -> None:
@@ -335,7 +335,7 @@ class CandidateStream:
     def key(self, c: CandidateDesign) -> tuple[Any, ...]:
         """The design's key after its static evaluation (:func:`static_key`; a design that
         cannot be simulated last)."""
-        ids = tuple(c.parts[r].id for r in ROLES)
+        ids = tuple(sorted((r, c.parts[r].id) for r in ROLES))  # as objective.sort_key
         return (not c.simulable,) + static_key(self.objective, len(c.near), c.installed_power(),
                                                size_key(c.parts), ids)
 

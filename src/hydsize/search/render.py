@@ -115,6 +115,12 @@ def render_search(result: SearchResult, console: Console, show: int = 10) -> Non
                 console.print(f"rank {verified.index(o) + 1}: {rob.runs - rob.passed} of "
                               f"{rob.runs} tolerance runs fail ({', '.join(failing)}); "
                               f"worst case {worst}")
+    if verified:
+        from hydsize.catalog.custom import procurement_note
+
+        note = procurement_note(verified[0].candidate.parts)
+        if note:
+            console.print(f"[bold yellow]rank 1: {escape(note)}[/]")
     fails = result.failure_counts()
     if fails:
         console.print("designs failed per verdict: " + ", ".join(

@@ -208,6 +208,7 @@ class SearchResult:
             "verified": bool(verified),
             "designs": [self.design_json(i + 1, o) for i, o in enumerate(verified)],
             "candidates_simulated": self.candidates_simulated,
+            "counts": dict(self.counts),
             "failures": self.failure_counts(),
             "wall_time": self.wall_time,
             "simulations": self.simulations,
