@@ -955,6 +955,73 @@ def _() -> float:
                  ) * BAR
 
 
+# --- README "The bundled examples": parts designed to specification, the applications ---------
+
+#: Short names of the bundled application examples (issue 18 item 5) in the figures' names.
+APPLICATIONS = {"th": "thesis", "sp": "spoiler", "la": "light-jet-aileron", "ur": "uav-rudder",
+                "nw": "nose-wheel-steering"}
+
+
+@functools.cache
+def app_size(name: str) -> Any:
+    """``hydsize size --example NAME``: the selection with the bundled catalogues, parts
+    designed to specification where none fits."""
+    import hydsize
+    from hydsize.catalog import load_catalog
+    from hydsize.catalog.select import select_design
+
+    return select_design(hydsize.example(name).values, load_catalog([]))
+
+
+@functools.cache
+def app_search(name: str) -> Any:
+    """``hydsize size --example NAME --verify`` with the bundled catalogues."""
+    import hydsize
+    from hydsize.catalog import load_catalog
+    from hydsize.search.verify import verify_designs
+
+    return verify_designs(hydsize.example(name).values, load_catalog([]), jobs=2)
+
+
+def _custom_reservoir(name: str) -> Any:
+    part = app_size(name).roles["reservoir"].chosen
+    assert part is not None and part.custom, f"{name}: no reservoir designed to specification"
+    return part
+
+
+for _short, _app in APPLICATIONS.items():
+    def _mk_app(short: str = _short, app: str = _app) -> None:
+        @figure(f"{short}_custom_rated", ".2f", " bar")
+        def _rated() -> float:
+            return _custom_reservoir(app).get("max_reservoir_pressure") * BAR
+
+        @figure(f"{short}_custom_stroke", ".1f", " mm")
+        def _stroke() -> float:
+            return _custom_reservoir(app).get("stroke") * 1e3
+
+        @figure(f"{short}_custom_volume", ".2f", " L")
+        def _volume() -> float:
+            return _custom_reservoir(app).specification["maximum_volume"] * 1e3
+
+        @figure(f"{short}_app_settling", ".2f", " s", rel=0.02, slow=True)
+        def _settling() -> float:
+            return float(app_search(app).verified[0].settling_time)
+
+        @figure(f"{short}_app_reservoir_max", ".2f", " bar", rel=0.02, slow=True)
+        def _peak() -> float:
+            return float(app_search(app).verified[0].results["step"]
+                         .metrics["reservoir_pressure_max"]) * BAR
+
+        @figure(f"{short}_app_simulated", ".0f", "", rel=0.0, slow=True)
+        def _simulated() -> float:
+            return float(app_search(app).counts["simulated"])
+
+        @figure(f"{short}_app_combinations", ".0f", "", rel=0.0, slow=True)
+        def _combinations() -> float:
+            return float(app_search(app).counts["combinations"])
+    _mk_app()
+
+
 # --- README and docs/export.md: the Hopsan round trip (HopsanCLI, when HOPSANCLI names it) ----
 
 @functools.cache

@@ -12,6 +12,13 @@ EXAMPLES: dict[str, str] = {
     "thesis-as-built": "the thesis's inputs with the parts the thesis chose pinned",
     "spoiler": "a ground-spoiler actuator with a single-rod (differential) cylinder at 1500 psi "
                "(illustrative requirements)",
+    "light-jet-aileron": "a light-jet aileron actuator at 1500 psi; the reservoir designed to "
+                         "specification (illustrative requirements)",
+    "uav-rudder": "a small UAV rudder actuator at 70 bar; the reservoir designed to "
+                  "specification (illustrative requirements)",
+    "nose-wheel-steering": "a nose-wheel steering actuator with a single-rod cylinder at "
+                           "1500 psi; the reservoir designed to specification (illustrative "
+                           "requirements)",
 }
 
 
