@@ -211,6 +211,8 @@ def _edit(src: Path, dst: Path, key: str, value: str) -> Path:
     if key == "stroke":
         doc["parts"]["reservoir"]["stroke"] = value
         doc["parts"]["reservoir"]["specification"]["values"]["stroke"]["value"] = value
+    elif key == "part.stroke":  # the part's own stroke only
+        doc["parts"]["reservoir"]["stroke"] = value
     else:
         doc["parts"]["reservoir"]["specification"]["values"][key]["value"] = value
     dst.write_text(tomli_w.dumps(doc))
@@ -220,6 +222,7 @@ def _edit(src: Path, dst: Path, key: str, value: str) -> Path:
 @pytest.mark.parametrize(("key", "value", "expected"), [
     ("low_pressure_rated_pressure", "2 bar", "≥"),  # below its DOP 2.8+ bar
     ("stroke", "5 mm", "maximum volume / (A_T − A_S)"),  # shorter than the volume needs
+    ("part.stroke", "5 mm", "maximum volume / (A_T − A_S)"),
     ("full_volume", "0.01 L", "≥"),  # below the minimum required volume
 ])
 def test_an_inconsistent_specification_is_bad_input(sized, tmp_path: Path, key: str,  # type: ignore[no-untyped-def]
@@ -232,6 +235,7 @@ def test_an_inconsistent_specification_is_bad_input(sized, tmp_path: Path, key: 
         assert r.exit_code == 2, (args, r.stdout)
         msg = " ".join(r.stderr.split())
         assert "bad.toml" in msg and "specification" in msg and expected in msg, msg
+        assert f"got '{value}'" in msg, msg  # the value as edited
         assert "Traceback" not in r.stderr + r.stdout
     assert not report.exists()  # nothing written
 

@@ -591,7 +591,8 @@ def specification_inconsistencies(role: str, values: dict[str, float],
 
     Reservoir: each chamber's rated pressure ≥ its DOP, proof ≥ rated, ultimate ≥ proof;
     unused ≤ minimum required ≤ full ≤ maximum; the stroke × (A_T − A_S) ≥ the maximum
-    volume; the part's areas, ratio, stroke and rating those of the specification.
+    volume (a key ``part.stroke`` when it is the part's stroke); the part's areas, ratio,
+    stroke and rating those of the specification.
     Accumulator: rated ≥ DOP, proof ≥ rated, ultimate ≥ proof; gas volume ≥ the required
     one; the part's volume and maximum pressure those of the specification.
     """
@@ -619,13 +620,15 @@ def specification_inconsistencies(role: str, values: dict[str, float],
         at_least("minimum_required_volume", "unused_volume", "minimum required volume is")
         at_least("full_volume", "minimum_required_volume", "full volume is")
         at_least("maximum_volume", "full_volume", "maximum volume is")
-        a_t, a_s, stroke = (data.get("low_pressure_area"), data.get("high_pressure_area"),
-                            data.get("stroke"))
-        if None not in (a_t, a_s, stroke) and "maximum_volume" in values:
-            need = values["maximum_volume"] / (a_t - a_s)  # type: ignore[operator]
-            if stroke * tol < need:  # type: ignore[operator]
-                out.append(("stroke", "the stroke is shorter than the maximum fluid volume "
-                                      "needs", f"≥ {need:.12g} m = maximum volume / (A_T − A_S)"))
+        a_t, a_s = data.get("low_pressure_area"), data.get("high_pressure_area")
+        if a_t is not None and a_s is not None and "maximum_volume" in values:
+            need = values["maximum_volume"] / (a_t - a_s)
+            # the specification's stroke, and the part's ("part.stroke")
+            for key, stroke in (("stroke", values.get("stroke")),
+                                ("part.stroke", data.get("stroke"))):
+                if stroke is not None and stroke * tol < need:
+                    out.append((key, "the stroke is shorter than the maximum fluid volume "
+                                     "needs", f"≥ {need:.12g} (maximum volume / (A_T − A_S))"))
         same("low_pressure_area", "low_pressure_area")
         same("high_pressure_area", "high_pressure_area")
         same("stroke", "stroke")

@@ -155,13 +155,13 @@ def parse_specification(role: str, table: Any, data: Mapping[str, Any], file: st
     broken = specification_inconsistencies(role, out, numbers)
     if broken:
         k, what, expected = broken[0]
-        unit, display, _ = keys.get(k, ("m", "mm", ""))
-        value = shown.get(k, data.get(k))
-        if isinstance(value, float):
-            value = _shown(value, unit, display)
-        raise CatalogError(f"inconsistent specification: {what}", file=file,
-                           key=(f"{where} › stroke" if k == "stroke" and "stroke" not in shown
-                                else f"{key0}.values.{k}"),
+        fld = k.removeprefix("part.")
+        unit, display, _ = keys.get(fld, ("m", "mm", ""))
+        if k.startswith("part."):  # the part's own value, outside the specification table
+            key, value = f"{where} › {fld}", _shown(float(data[fld]), unit, display)
+        else:
+            key, value = f"{key0}.values.{k}", shown.get(k)
+        raise CatalogError(f"inconsistent specification: {what}", file=file, key=key,
                            value=value, expected=_expected_shown(expected, unit, display),
                            hint="Edit the specification consistently, or re-run hydsize size "
                                 "-o to design the part again")
