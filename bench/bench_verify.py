@@ -5,8 +5,10 @@ asserts nothing.
    process for the thesis (bundled catalogues: its reservoir designed to specification; and
    with the illustrative user catalogue, docs/examples/illustrative-reservoir-catalog.toml,
    NOT A REAL PART) and every bundled application example: the search's counts at each stage
-   (docs/verify.md §3), the simulations, the wall time (median of ``--runs``) and the CPU
-   time of the child process.  Target on the 2-core reference machine: ≤ 30 s warm each.
+   (docs/verify.md §3), the simulations, the wall time (median of ``--runs``, default jobs)
+   and the CPU time of one more run with ``--jobs 1`` (every simulation in the process, so
+   that the child's CPU time counts them all; the worker processes of a parallel run are
+   not the command's children).  Target on the 2-core reference machine: ≤ 30 s warm each.
 2. **Growth table**: the thesis's search, in process on one core (``jobs=1``: CPU time is
    the measure), with catalogues of increasing size — each role's bundled parts cut to the
    first ⌈f·n⌉ (f = 1/4, 1/2, 3/4, 1; the parts the whole catalogue's search chooses kept):
@@ -49,7 +51,7 @@ STAGES = ("combinations", "evaluated", "pruned_static", "near", "bounded", "simu
           "circuits", "shared", "dominated", "not_reached")
 
 
-def cli_run(example: str, extra: tuple[str, ...]) -> tuple[float, float, int, dict]:
+def cli_run(example: str, extra: tuple[str, ...] = ()) -> tuple[float, float, int, dict]:
     """The command a user types, in a fresh process: (wall [s], child CPU [s], exit, JSON)."""
     exe = Path(sys.executable).with_name("hydsize")
     cmd = [str(exe), "size", "--example", example, "--verify", "--json", *extra]
@@ -66,22 +68,22 @@ def cli_run(example: str, extra: tuple[str, ...]) -> tuple[float, float, int, di
 
 def commands(runs: int) -> None:
     print("1. whole command, warm (numba cache compiled; wall median of "
-          f"{runs}, CPU of the process tree incl. worker processes)")
+          f"{runs} with the default jobs; CPU of one run with --jobs 1)")
     for label, example, extra in COMMANDS:
         cli_run(example, extra)  # warm: numba cache, forkserver
         walls, cpus = [], []
         doc: dict = {}
         rc = 0
         for _ in range(runs):
-            wall, cpu, rc, doc = cli_run(example, extra)
+            wall, _cpu, rc, doc = cli_run(example, extra)
             walls.append(wall)
-            cpus.append(cpu)
+        cpus.append(cli_run(example, (*extra, "--jobs", "1"))[1])
         v = doc["verification"]
         c = v.get("counts", {})
         best = v["designs"][0] if v["designs"] else None
         print(f"  {label}: exit {rc}, {len(v['designs'])} verified; wall median "
               f"{statistics.median(walls):.2f} s (min {min(walls):.2f}, max {max(walls):.2f}), "
-              f"CPU median {statistics.median(cpus):.2f} s; {v['simulations']} simulations")
+              f"CPU (--jobs 1) {cpus[0]:.2f} s; {v['simulations']} simulations")
         print("    " + ", ".join(f"{k} {c.get(k, 0)}" for k in STAGES))
         if best is not None:
             print(f"    best: {', '.join(best['parts'].values())}; K_P "

@@ -157,6 +157,7 @@ def parse_specification(role: str, table: Any, data: Mapping[str, Any], file: st
         k, what, expected = broken[0]
         fld = k.removeprefix("part.")
         unit, display, _ = keys.get(fld, ("m", "mm", ""))
+        value: Any
         if k.startswith("part."):  # the part's own value, outside the specification table
             key, value = f"{where} › {fld}", _shown(float(data[fld]), unit, display)
         else:
