@@ -31,6 +31,7 @@ from hatchling.builders.hooks.plugin.interface import BuildHookInterface
 
 _BUILD = """
 import os, shutil, sys
+sys.path.insert(0, sys.argv[3])  # these sources (not an installed hydsize)
 from hydsize.simulation import runtime
 path = runtime.module_file(sys.argv[1])
 reuse = runtime.module_file(sys.argv[2])  # the checkout's module (an editable install's)
@@ -67,10 +68,13 @@ class CustomBuildHook(BuildHookInterface):
         self._work = Path(tempfile.mkdtemp(prefix="hydsize-aot-"))
         out = checkout if editable else self._work
         out.mkdir(parents=True, exist_ok=True)
-        env = dict(os.environ, PYTHONPATH=str(root / "src"), PYTHONDONTWRITEBYTECODE="1",
-                   HYDSIZE_COMPILE="")
+        # the sources go on sys.path inside the child (_BUILD): pip's isolated build
+        # environment reaches its own packages (numba, NumPy) through PYTHONPATH, which must
+        # stay as it is, and its sitecustomize drops the paths an installed hydsize's .pth adds
+        env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1", HYDSIZE_COMPILE="")
         try:
-            r = subprocess.run([sys.executable, "-c", _BUILD, str(out), str(checkout)],
+            r = subprocess.run([sys.executable, "-c", _BUILD, str(out), str(checkout),
+                                str(root / "src")],
                                env=env, capture_output=True, text=True, timeout=1800,
                                cwd=self._work)
             built = Path(r.stdout.strip().splitlines()[-1]) if r.returncode == 0 else None

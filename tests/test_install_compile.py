@@ -65,13 +65,25 @@ def _install(wheel: Path, tmp: Path) -> tuple[Path, dict[str, str]]:
     return py, env
 
 
+def _can_compile() -> bool:
+    """A C compiler on PATH and the Python headers installed (what numba.pycc needs)."""
+    import sysconfig
+
+    compiler = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
+    headers = Path(sysconfig.get_paths()["include"]) / "Python.h"
+    return bool(compiler) and headers.exists()
+
+
 @pytest.mark.slow
 def test_wheel_carries_the_compiled_simulator(tmp_path: Path) -> None:
     wheel = _wheel(tmp_path / "dist")
     names = zipfile.ZipFile(wheel).namelist()
     compiled = [n for n in names if n.startswith("hydsize/_compiled/")]
     if any(n.endswith("unavailable.txt") for n in compiled):
-        pytest.skip("this machine cannot compile the simulator (no C compiler)")
+        why = zipfile.ZipFile(wheel).read("hydsize/_compiled/unavailable.txt").decode()
+        if _can_compile():  # a compiler and the headers are here: the build hook must work
+            raise AssertionError(f"the build could not compile the simulator: {why}")
+        pytest.skip(f"this machine cannot compile the simulator ({why.strip()})")
     assert "-none-any" not in wheel.name  # an extension module: a platform wheel
     (module,) = compiled
     assert Path(module).name == Path(runtime.module_file("x")).name  # these sources, this NumPy
