@@ -29,6 +29,10 @@ from dataclasses import asdict, dataclass
 from hydsize.atmosphere import SEA_LEVEL_PRESSURE
 from hydsize.components.accumulator import delivery_factor, precharge_at
 from hydsize.components.cylinder import chamber_pressures_at_rest
+from hydsize.components.servo_valve import (  # noqa: F401  (re-exported: the sizing API)
+    catalog_flow_coefficient,
+    edge_flow_coefficient,
+)
 from hydsize.errors import SizingError
 from hydsize.requirements import Requirements
 
@@ -96,26 +100,6 @@ def valve_pressure_drop(supply_pressure: float, p_load_vmax: float) -> float:
 def flow_coefficient(flow: float, pressure_drop: float) -> float:
     """Valve flow coefficient K_v [m³/(s·√Pa)] = q / √Δp  (4.8), Δp the **total** drop."""
     return flow / math.sqrt(pressure_drop)  # Eq. (4.8)
-
-
-def catalog_flow_coefficient(rated_flow: float, rated_pressure_drop: float) -> float:
-    """Catalogue K_v,cat = Q_n / √Δp_n [m³/(s·√Pa)], Δp_n the rated **total** drop [Pa].
-
-    Moog rates its servo valves at 1000 psi = 68.95 bar total (500 psi per metering land);
-    thesis Table 4.3 follows from it: 10 gpm → 2.40e-7 (docs/model.md §2 item 7).
-
-    >>> f"{catalog_flow_coefficient(10 * 6.309e-5, 1000 * 6894.757):.3g}"
-    '2.4e-07'
-    """
-    return rated_flow / math.sqrt(rated_pressure_drop)
-
-
-def edge_flow_coefficient(kv_catalog: float) -> float:
-    """Per-metering-edge coefficient K_edge = √2 · K_v,cat (docs/model.md §2, inconsistency 1).
-
-    A 4-way valve at rated flow drops Δp_n/2 on each of its two active edges.
-    """
-    return math.sqrt(2.0) * kv_catalog
 
 
 def kv_band(kv_required: float, factor: float = 2.0) -> tuple[float, float]:

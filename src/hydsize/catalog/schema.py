@@ -40,6 +40,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
+from hydsize.components.servo_valve import catalog_flow_coefficient
 from hydsize.errors import CatalogError, InputError
 from hydsize.requirements import ROLES
 from hydsize.units import accepted_spellings, parse_quantity, to_unit
@@ -501,7 +502,8 @@ def derived_values(role: str, data: Mapping[str, Any]) -> dict[str, tuple[float,
     if role == "servo_valve":
         if have("rated_flow", "rated_pressure_drop"):
             out["flow_coefficient"] = (
-                data["rated_flow"] / math.sqrt(data["rated_pressure_drop"]), "Q_n / √Δp_n")
+                catalog_flow_coefficient(data["rated_flow"], data["rated_pressure_drop"]),
+                "Q_n / √Δp_n")
         for kind in ("internal", "pilot"):
             q, p = f"{kind}_leakage_flow", f"{kind}_leakage_pressure"
             if have(q, p):

@@ -63,6 +63,29 @@ LEAKAGE_REFERENCE_RANGE = (28.8e-6, 50.6e-6, "a mineral test oil of ISO VG 32 or
                                              "40 °C, within the ISO 3448 grade limits")
 
 
+def catalog_flow_coefficient(rated_flow: float, rated_pressure_drop: float) -> float:
+    """Catalogue valve coefficient K_v,cat = Q_n / √Δp_n [m³/(s·√Pa)] (docs/model.md §2).
+
+    ``rated_flow`` Q_n [m³/s] at the rated **total** drop ``rated_pressure_drop`` Δp_n [Pa]
+    (both metering edges together): Moog rates its servo valves at 1000 psi = 68.95 bar total
+    (500 psi per metering land), and thesis Table 4.3 follows from it, 10 gpm → 2.40e-7
+    (docs/model.md §2 item 7).
+
+    >>> f"{catalog_flow_coefficient(10 * 6.309e-5, 1000 * 6894.757):.3g}"
+    '2.4e-07'
+    """
+    return rated_flow / math.sqrt(rated_pressure_drop)
+
+
+def edge_flow_coefficient(kv_catalog: float) -> float:
+    """Per-metering-edge coefficient K_edge = √2 · K_v,cat [m³/(s·√Pa)] (docs/model.md §2 item 1).
+
+    A 4-way valve at rated flow drops Δp_n/2 on each of its two active edges, so one edge's
+    law q = K_edge·u·√Δp_edge passes Q_n at Δp_n/2: K_edge = Q_n/√(Δp_n/2) = √2·K_v,cat.
+    """
+    return math.sqrt(2.0) * kv_catalog
+
+
 class EdgeCoefficients(NamedTuple):
     """Flow and leakage coefficients of a spool's A edges (P→A, A→T) and B edges (P→B, B→T)."""
 
@@ -147,12 +170,12 @@ class ServoValveParameters:
     @property
     def catalog_flow_coefficient(self) -> float:
         """K_v,cat = Q_n / √Δp_n [m³/(s·√Pa)] (docs/model.md §2)."""
-        return self.rated_flow / math.sqrt(self.rated_pressure_drop)
+        return catalog_flow_coefficient(self.rated_flow, self.rated_pressure_drop)
 
     @property
     def edge_flow_coefficient(self) -> float:
         """K_edge = √2 · K_v,cat [m³/(s·√Pa)] (docs/model.md §2 item 1)."""
-        return math.sqrt(2.0) * self.catalog_flow_coefficient
+        return edge_flow_coefficient(self.catalog_flow_coefficient)
 
     def edge_coefficients(self, viscosity: float) -> EdgeCoefficients:
         """The coefficients of the A edges (P→A, A→T) and the B edges (P→B, B→T) in a fluid

@@ -12,7 +12,7 @@ from hydsize.atmosphere import ambient_pressure
 from hydsize.catalog.schema import Part
 from hydsize.checks import Check
 from hydsize.requirements import Requirements
-from hydsize.sizing import SizingResult
+from hydsize.sizing import SizingResult, catalog_flow_coefficient, edge_flow_coefficient
 
 
 @dataclass
@@ -43,8 +43,8 @@ class SelectionContext:
         dpn = None if valve is None else valve.get("rated_pressure_drop")
         self.hold_unknown = self.req.accumulator_hold_time is not None and (
             kin is None or kp is None)
-        k_edge = (math.sqrt(2.0) * qn / math.sqrt(dpn) if qn and dpn
-                  else math.sqrt(2.0) * self.sizing.kv_required)
+        k_edge = edge_flow_coefficient(catalog_flow_coefficient(qn, dpn) if qn and dpn
+                                       else self.sizing.kv_required)
         pump_leak = PumpParameters.__dataclass_fields__["leakage_coefficient"].default
         if self.hold_unknown:  # no hold part without the valve's leakage (check unknown)
             self.sizing = with_accumulator_hold(
