@@ -68,6 +68,11 @@ def load_pressure(supply_pressure: float) -> float:
     """Design load pressure p_L [Pa, gauge] for a symmetric cylinder and valve.
 
     p_L = 2/3 · p_S  (4.3): maximum power transfer through the valve.
+
+    The thesis's 70 bar supply gives 4.67 MPa (thesis §4.1):
+
+    >>> f"{load_pressure(70e5):.3g}"
+    '4.67e+06'
     """
     return 2.0 / 3.0 * supply_pressure  # Eq. (4.3)
 
@@ -76,39 +81,85 @@ def required_area(viscous_friction: float, v_max: float, load_force: float, p_lo
     """Required effective piston area A_e [m²].
 
     A_e = (B · v_max + F_L) / p_L  (4.4), with B [N·s/m], v_max [m/s], F_L [N], p_L [Pa].
+
+    The thesis's load, 6880 N and 1000 N·s/m at 0.111 m/s against 4.67 MPa, needs
+    1.50e-3 m² (thesis §4.1, (4.4)):
+
+    >>> f"{required_area(1000.0, 0.111, 6880.0, load_pressure(70e5)):.3g}"
+    '0.0015'
     """
     return (viscous_friction * v_max + load_force) / p_load  # Eq. (4.4)
 
 
 def required_flow(area: float, v_max: float) -> float:
-    """Flow the valve must pass at v_max [m³/s]: q = A · v_max  (4.5)."""
+    """Flow the valve must pass at v_max [m³/s]: q = A · v_max  (4.5).
+
+    The CGT3 50/22 annulus π/4·(50² − 22²) mm² at 0.111 m/s: 1.76e-4 m³/s, the thesis's
+    10.55 L/min (thesis §4.1, (4.5)):
+
+    >>> area = math.pi / 4 * (0.050**2 - 0.022**2)
+    >>> f"{required_flow(area, 0.111) * 60e3:.2f} L/min"
+    '10.55 L/min'
+    """
     return area * v_max  # Eq. (4.5)
 
 
 def load_pressure_at_vmax(
     viscous_friction: float, v_max: float, load_force: float, area: float
 ) -> float:
-    """Load pressure at v_max with the chosen area [Pa]: (B · v_max + F_L) / A  (4.6)."""
+    """Load pressure at v_max with the chosen area [Pa]: (B · v_max + F_L) / A  (4.6).
+
+    The thesis's load on the CGT3 50/22 annulus: 4.42 MPa (thesis §4.1, (4.6)):
+
+    >>> area = math.pi / 4 * (0.050**2 - 0.022**2)
+    >>> f"{load_pressure_at_vmax(1000.0, 0.111, 6880.0, area):.3g}"
+    '4.42e+06'
+    """
     return (viscous_friction * v_max + load_force) / area  # Eq. (4.6)
 
 
 def valve_pressure_drop(supply_pressure: float, p_load_vmax: float) -> float:
-    """Total pressure drop across the valve at v_max [Pa]: Δp_T = p_S − p_L,vmax  (4.7)."""
+    """Total pressure drop across the valve at v_max [Pa]: Δp_T = p_S − p_L,vmax  (4.7).
+
+    70 bar less the thesis's 4.42 MPa: 2.58 MPa (thesis §4.1, (4.7)):
+
+    >>> f"{valve_pressure_drop(70e5, 4.42e6):.3g}"
+    '2.58e+06'
+    """
     return supply_pressure - p_load_vmax  # Eq. (4.7)
 
 
 def flow_coefficient(flow: float, pressure_drop: float) -> float:
-    """Valve flow coefficient K_v [m³/(s·√Pa)] = q / √Δp  (4.8), Δp the **total** drop."""
+    """Valve flow coefficient K_v [m³/(s·√Pa)] = q / √Δp  (4.8), Δp the **total** drop.
+
+    The thesis's 1.76e-4 m³/s at 2.58 MPa needs K_v = 1.1e-7 (thesis §4.1, (4.8)):
+
+    >>> f"{flow_coefficient(1.76e-4, 2.58e6):.2g}"
+    '1.1e-07'
+    """
     return flow / math.sqrt(pressure_drop)  # Eq. (4.8)
 
 
 def kv_band(kv_required: float, factor: float = 2.0) -> tuple[float, float]:
-    """Acceptance band of the catalogue K_v: K_v/2 ≤ K_v,cat ≤ 2·K_v  (4.9)."""
+    """Acceptance band of the catalogue K_v: K_v/2 ≤ K_v,cat ≤ 2·K_v  (4.9).
+
+    The thesis's K_v = 1.1e-7 accepts 0.55e-7 … 2.2e-7 (thesis §4.1, (4.9)), which the
+    Moog 760 10 gpm's 2.40e-7 of Table 4.3 misses and its 5 gpm's 1.20e-7 meets:
+
+    >>> [f"{k:.2g}" for k in kv_band(1.1e-7)]
+    ['5.5e-08', '2.2e-07']
+    """
     return kv_required / factor, kv_required * factor  # Eq. (4.9)
 
 
 def area_ratio(reservoir_pressure: float, supply_pressure: float) -> float:
-    """Bootstrap reservoir area ratio A_S/A_T = p_T / p_S  (3.38), both gauge [Pa]."""
+    """Bootstrap reservoir area ratio A_S/A_T = p_T / p_S  (3.38), both gauge [Pa].
+
+    The thesis's 2.8 bar reservoir on a 70 bar supply: 0.04 (thesis §4.1, (3.38)):
+
+    >>> area_ratio(2.8e5, 70e5)
+    0.04
+    """
     return reservoir_pressure / supply_pressure  # Eq. (3.38)
 
 
@@ -139,6 +190,14 @@ def hydraulic_natural_frequency(
 
     ω_h = √(4 β A² / (V_t M))  (docs/model.md §2, standard practice; Merritt 1967 §6.3),
     β [Pa], A [m²], V_t total oil volume of both chambers [m³], M moving mass [kg].
+
+    The thesis's CGT3 50/22-500 (Table 4.1: annulus 1.58e-3 m², oil volume 3.95e-4 m³) with
+    its 13.1 kg at β = 1.4 GPa: about 1640 rad/s, 270 times the ω_n = 6 rad/s of (4.1), so
+    the criterion ω_h ≥ 3·ω_n is far from binding (hand value √(4·1.4e9·1.58e-3²/(3.95e-4·13.1))
+    = 1.64e3):
+
+    >>> f"{hydraulic_natural_frequency(1.4e9, 1.58e-3, 3.95e-4, 13.1):.3g}"
+    '1.64e+03'
     """
     return math.sqrt(4.0 * bulk_modulus * area**2 / (total_volume * mass))
 
