@@ -117,7 +117,9 @@ def growth() -> None:
     print(f"  {'f':>5} {'parts':>6} {'combinations':>13} {'evaluated':>10} {'simulated':>10} "
           f"{'simulations':>12} {'CPU s':>8}")
     whole = verify_designs(req, _subset(1.0, set()), jobs=1)
-    keep = set(whole.best.candidate.ids().values()) if whole.best is not None else set()
+    # the best design's parts (a cylinder by its family) stay in every cut
+    keep = ({p.family or p.id for p in whole.best.candidate.parts.values()}
+            if whole.best is not None else set())
     for f in (0.25, 0.5, 0.75, 1.0):
         cat = _subset(f, keep)
         t0 = time.process_time()

@@ -99,7 +99,8 @@ def test_cli_outputs_get_normal_modes(tmp_path: Path) -> None:
     try:
         d, req, junit = tmp_path / "d.toml", tmp_path / "req.toml", tmp_path / "r.xml"
         assert runner.invoke(app, ["example", "thesis", "-o", str(req)]).exit_code == 0
-        assert runner.invoke(app, ["size", str(req), "-o", str(d)]).exit_code == 1
+        # catalogue parts only: the thesis's reservoir fails, the design is written anyway
+        assert runner.invoke(app, ["size", str(req), "-o", str(d), "--no-custom"]).exit_code == 1
         junit.write_text("")
         junit.chmod(0o664)
         assert runner.invoke(app, ["check", str(d), "--junit", str(junit)]).exit_code == 1

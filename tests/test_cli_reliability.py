@@ -242,7 +242,7 @@ def test_unwritable_output_is_bad_input(tmp_path: Path) -> None:
 
 def test_size_exit_1_still_writes_the_failing_design(tmp_path: Path) -> None:
     d = tmp_path / "d.toml"
-    r = run("size", "--example", "thesis", "-o", str(d))
+    r = run("size", "--example", "thesis", "-o", str(d), "--no-custom")  # catalogue parts only
     assert r.exit_code == 1
     assert tomllib.loads(d.read_text())["design"]["selection_passed"] is False
     assert run("check", str(d)).exit_code == 1  # the same verdict, the same status

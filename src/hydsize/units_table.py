@@ -8,6 +8,7 @@ checks each factor against pint.  :mod:`hydsize.units` converts ``number × fact
 #: (unit text as parse_quantity reads it after normalisation, SI unit) → factor
 PARSE: dict[tuple[str, str], float] = {
     ('', '1'): 1.0,
+    ('1/K', '1/K'): 1.0,
     ('1/min', 'revolution/s'): 0.016666666666666666,
     ('GPa', 'Pa'): 1000000000.0,
     ('Hz', 'Hz'): 1.0,
