@@ -24,6 +24,7 @@ import hydsize
 from hydsize.cli import analyze as analyze_cmd
 from hydsize.cli import app
 from hydsize.cli import catalog as catalog_cmd
+from hydsize.cli import export as export_cmd
 from hydsize.cli import report as report_cmd
 from hydsize.cli import simulate as simulate_cmd
 from hydsize.cli import size as size_cmd
@@ -139,6 +140,41 @@ def test_simulate(as_built: hydsize.Design, tmp_path: Path) -> None:
     assert "leaves the cylinder's stroke" in text
 
 
+def _with_assumptions(design_file: Path, tmp_path: Path, ranges: dict[str, Any]) -> Path:
+    """``design_file`` with its ``[assumptions]`` replaced by ``ranges``."""
+    doc = tomllib.loads(design_file.read_text(encoding="utf-8"))
+    doc["assumptions"] = ranges
+    out = tmp_path / "assumed.toml"
+    out.write_text(tomli_w.dumps(doc), encoding="utf-8")
+    return out
+
+
+def test_simulate_assumptions(as_built_file: Path, tmp_path: Path) -> None:
+    """--assumptions and simulate(assumptions=True) run the same ledger; a stored range the
+    run's own value leaves (here the altitude simulated) is refused alike, before anything
+    runs."""
+    doc = tomllib.loads(as_built_file.read_text(encoding="utf-8"))
+    force = doc["simulation"]["load"]["external_force"]
+    one = _with_assumptions(as_built_file, tmp_path, {"load": {"external_force": {
+        "low": force, "high": f"{float(str(force).split()[0]) * 1.05:g} N",
+        "reason": "a test range"}}})
+    r = cli("simulate", str(one), "--duration", "2 s", "--assumptions", "--json")
+    assert r.exit_code in (0, 1), r.stderr
+    cli_doc = json.loads(r.stdout)
+    run = hydsize.load_design(one).simulate(duration="2 s", assumptions=True)
+    assert run.assumptions is not None
+    mine = json.loads(json.dumps(run.to_json(), default=str))
+    assert mine["assumptions"] == cli_doc["assumptions"]
+    assert [a["parameter"] for a in cli_doc["assumptions"]["assumptions"]] == [
+        "simulation.load.external_force"]
+    high = _with_assumptions(as_built_file, tmp_path, {"load": {"altitude": {
+        "low": "0 m", "high": "1000 m", "reason": "a test range"}}})
+    text = refused_alike(
+        ["simulate", str(high), "--altitude", "5000 m", "--assumptions"],
+        lambda: hydsize.load_design(high).simulate(altitude="5000 m", assumptions=True))
+    assert "assumptions.load.altitude" in text and "excludes the nominal" in text
+
+
 def test_simulate_envelope_refused_alike(as_built: hydsize.Design) -> None:
     """The as-built requirements give no envelope (no [environment] ranges)."""
     refused_alike(["simulate", "--example", "thesis-as-built", "--envelope"],
@@ -194,6 +230,27 @@ def test_report(as_built: hydsize.Design, as_built_file: Path, tmp_path: Path) -
                    "pdf"], lambda: as_built.report(tmp_path / "r.pdf", format="pdf"),  # type: ignore[arg-type]
                   report_cmd.OPTIONS, key="format")
     assert not (tmp_path / "r.pdf").exists()
+
+
+# ----------------------------------------------------------------------------- export
+
+def test_export(as_built: hydsize.Design, tmp_path: Path) -> None:
+    out = tmp_path / "cli.hmf"
+    r = cli("export", "--example", "thesis-as-built", "--hopsan", str(out), "--json")
+    assert r.exit_code == 0, r.stderr
+    doc = json.loads(r.stdout)
+    exported = as_built.export_hopsan(tmp_path / "api.hmf")
+    mine = json.loads(json.dumps(exported.to_json(), default=str))
+    for key in ("components", "mapping", "differences", "start_state", "simulation"):
+        assert mine[key] == doc[key], key
+    assert (tmp_path / "api.hmf").read_text(encoding="utf-8") == exported.xml
+    bad = tmp_path / "bad.hmf"
+    text = refused_alike(["export", "--example", "thesis-as-built", "--hopsan", str(bad),
+                          "--scenario", "pump-failure"],
+                         lambda: as_built.export_hopsan(bad, "pump-failure"),
+                         export_cmd.OPTIONS, key="scenario")
+    assert "not a scenario the Hopsan export writes" in text
+    assert not bad.exists()
 
 
 # ----------------------------------------------------------------------------- catalog

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import tomllib
 
 import numpy as np
 import pytest
@@ -17,7 +18,7 @@ from typer.testing import CliRunner
 from hydsize.cli import app
 from hydsize.components.pump import speed_factor
 from hydsize.errors import InputError
-from hydsize.simulation import model, run, simulate, thesis_as_built_parameters
+from hydsize.simulation import metrics, model, run, simulate, thesis_as_built_parameters
 from hydsize.simulation import states as S
 from hydsize.simulation.events import parse_event, parse_events
 from hydsize.simulation.scenarios import STEP, Scenario, bundled_scenario, load_scenario_toml
@@ -121,7 +122,10 @@ def test_scenario_file_with_load_profile(tmp_path) -> None:
 def test_bundled_scenarios_load() -> None:
     for name in ("pump-failure", "filter-clogging", "worn-valve"):
         sc = bundled_scenario(name, 0.05)
-        assert sc.events and sc.verdicts
+        assert sc.events
+        # every verdict judged (issue 19): an exclusion only by name, with its reason
+        for check, reason in sc.excluded:
+            assert check in metrics.CHECK_NAMES and reason.strip()
 
 
 # --- the compiled event terms, at one state (exact) ---
@@ -209,29 +213,36 @@ def test_external_leak_removes_the_expected_volume(params) -> None:
 
 def test_accumulator_drain_after_pump_loss_matches_boyle_and_leakage(params) -> None:
     """Pump stops at 0.5 s, no load, valve at null.  From the relief's cracking pressure
-    (relief shut) to empty the accumulator feeds the leakage alone; hand calculation:
+    (relief shut) to empty the accumulator feeds the leakage alone; hand calculation with the
+    one gas law (components/accumulator.py: charged isothermally to the initial p_S, then the
+    adiabat through that state, p V_g^γ = p_ref V_ref^γ, absolute):
 
-        t = ∫_{p0}^{p_crack} (dV/dp) / q_L(p) dp,   V(p) = V0 (1 − ((p0+p_a)/(p+p_a))^{1/γ})
+        t = ∫_{p_empty}^{p_crack} (dV/dp) / q_L(p) dp,   V(p) = V0 − V_ref (p_ref/(p+p_a))^{1/γ}
 
-    with q_L = (1 − r)[(√2 K_vin + K_pilot) √((1 − r) p) + K_leak,pump (1 − r) p] — the
-    valve's spool (3.8) at null with p_A = p_B = (p_S + p_T)/2, its pilot (3.10) and the
-    stopped pump's internal leakage (3.22) backwards, r = A_S/A_T the bootstrap ratio (the
-    piston returns r of the leaked volume to node S).  Agreement within 3 %."""
+    with q_L = (1 − r)[K_pilot √((1 − r) p) + (K_lam + K_leak,pump) (1 − r) p] — the valve's
+    spool at null with p_A = p_B = (p_S + p_T)/2, laminar (K_lam = K_vin/√21 MPa), its pilot
+    (an orifice, (3.10)) and the stopped pump's laminar leakage (3.22) backwards, r = A_S/A_T
+    the bootstrap ratio (the piston returns r of the leaked volume to node S).  Agreement
+    within 3 %."""
     p = params
-    r = simulate(p, hold(0.0, 2.5, "pump-stop at 0.5 s"), load_force=0.0)
+    r = simulate(p, hold(0.0, 8.0, "pump-stop at 0.5 s"), load_force=0.0)
     a, v, ratio = p.accumulator, p.servo_valve, p.reservoir.area_ratio
-    g, p0 = a.polytropic_exponent, a.precharge_pressure
+    g, v0 = a.polytropic_exponent, a.gas_volume
+    p_ref = r.initial_state["p_S"] + AMBIENT
+    v_ref = v0 * a.precharge_pressure_abs / p_ref  # Boyle: the slow charge
+    k_lam = v.internal_leakage_coefficient / math.sqrt(21e6)  # ν = ν_ref: no scaling
 
     def q_l(ps: float) -> float:
         dp = (1 - ratio) * ps
-        return (1 - ratio) * ((math.sqrt(2) * v.internal_leakage_coefficient
-                               + v.pilot_leakage_coefficient) * math.sqrt(dp)
-                              + p.pump.leakage_coefficient * dp)
+        return (1 - ratio) * (v.pilot_leakage_coefficient * math.sqrt(dp)
+                              + (k_lam + p.pump.leakage_coefficient) * dp)
 
     def dv_dp(ps: float) -> float:
-        return a.gas_volume / g * ((p0 + AMBIENT) / (ps + AMBIENT)) ** (1 / g) / (ps + AMBIENT)
+        return v_ref / g * (p_ref / (ps + AMBIENT)) ** (1 / g) / (ps + AMBIENT)
 
-    hand, _ = integrate.quad(lambda ps: dv_dp(ps) / q_l(ps), p0, p.relief_valve.cracking_pressure)
+    p_empty = p_ref * (v_ref / v0) ** g - AMBIENT  # below the pre-charge: the fast expansion
+    hand, _ = integrate.quad(lambda ps: dv_dp(ps) / q_l(ps), p_empty,
+                             p.relief_valve.cracking_pressure)
     t, ps = r.time, r.state("p_S")
     t_crack = t[np.nonzero((t > 0.5) & (ps <= p.relief_valve.cracking_pressure))[0][0]]
     t_empty = 0.5 + r.metrics["accumulator_empty_time"].value
@@ -248,10 +259,10 @@ def test_pump_failure_cli_json_keys() -> None:
     for key in ("hold_time_after_pump_loss", "accumulator_empty_time", "fluid_lost",
                 "pump_inlet_margin_min"):
         assert key in m and m[key]["unit"] in ("s", "m**3", "Pa")
-    # regression (this model, thesis as built): the SM50P-0.38 empties in about 0.65 s and
-    # the aileron drifts out of ±1 mm about 0.77 s after the pump loss
-    assert m["accumulator_empty_time"]["value"] == pytest.approx(0.648, abs=0.02)
-    assert m["hold_time_after_pump_loss"]["value"] == pytest.approx(0.774, abs=0.02)
+    # regression values (this model, thesis as built): the SM50P-0.38 empties about 2.36 s
+    # and the aileron drifts out of ±1 mm about 2.57 s after the pump loss
+    assert m["accumulator_empty_time"]["value"] == pytest.approx(2.36, abs=0.02)
+    assert m["hold_time_after_pump_loss"]["value"] == pytest.approx(2.57, abs=0.02)
     assert doc["scenario"]["events"][0]["kind"] == "pump-stop"
     assert m["volume_balance_residual"]["value"] <= 1e-6
 
@@ -271,23 +282,29 @@ def test_cli_event_reaches_the_run() -> None:
 
 def test_cli_pump_failure_runs_long_enough_for_the_hold_requirement(tmp_path) -> None:
     """A 6 s hold requirement: the 6 s bundled run is extended to 1 + 6 + 1 s, and the
-    SM50P-0.38 of the thesis selection fails it (it holds under a second)."""
+    thesis's SM50P-0.38 (pinned) fails it (it holds under a second); left to the selection,
+    the requirement's gas volume picks a HYDAC SB330, which holds."""
     from importlib import resources
 
-    req = tmp_path / "req.toml"
     text = resources.files("hydsize").joinpath("examples/thesis.toml").read_text("utf-8")
-    req.write_text(text.replace('working_pressure = "75 bar"',
-                                'working_pressure = "75 bar"\nhold_time = "6 s"')
-                   + '\n[selection]\nservo_valve = "moog-760c262a"\n')
-    design = tmp_path / "design.toml"
-    r = runner.invoke(app, ["size", str(req), "-o", str(design)])
-    assert r.exit_code in (0, 1), r.output
-    r = runner.invoke(app, ["simulate", str(design), "-s", "pump-failure", "--json"])
-    assert r.exit_code == 1, r.output
-    doc = json.loads(r.stdout)
-    assert doc["scenario"]["duration"] == pytest.approx(8.0)
-    c = next(c for c in doc["checks"] if c["name"] == "hold_time_after_pump_loss")
-    assert c["limit"] == pytest.approx(6.0) and c["passed"] is False
+    text = text.replace('working_pressure = "75 bar"',
+                        'working_pressure = "75 bar"\nhold_time = "6 s"')
+    holds = {}
+    for name, pins in (("sm50", 'accumulator = "hydac-sm50p-0.38"\n'), ("chosen", "")):
+        req = tmp_path / f"req-{name}.toml"
+        req.write_text(text + '\n[selection]\nservo_valve = "moog-760c262a"\n' + pins)
+        design = tmp_path / f"design-{name}.toml"
+        r = runner.invoke(app, ["size", str(req), "-o", str(design)])
+        assert r.exit_code in (0, 1), r.output
+        r = runner.invoke(app, ["simulate", str(design), "-s", "pump-failure", "--json"])
+        doc = json.loads(r.stdout)
+        assert doc["scenario"]["duration"] == pytest.approx(8.0)
+        c = next(c for c in doc["checks"] if c["name"] == "hold_time_after_pump_loss")
+        assert c["limit"] == pytest.approx(6.0)
+        holds[name] = (c["passed"], r.exit_code,
+                       tomllib.loads(design.read_text())["parts"]["accumulator"]["id"])
+    assert holds["sm50"] == (False, 1, "hydac-sm50p-0.38")
+    assert holds["chosen"][0] is True and holds["chosen"][2].startswith("hydac-sb330")
 
 
 def test_pump_restart_recovers_the_supply(params) -> None:
@@ -331,3 +348,69 @@ def test_library_simulate_runs_a_pump_stop_long_enough_to_decide_the_hold() -> N
                      pytest.approx(stop + 1e-3 + 1.0))
     assert hold_deciding_duration(sc, VerificationLimits()) is None
     assert hold_deciding_duration(bundled_scenario("worn-valve", 0.05), long_hold) is None
+
+
+# --- issue 21: what a sequence of events means ---------------------------------------------
+
+from hydsize.simulation.events import check_applicable, check_sequence  # noqa: E402
+
+
+def test_pump_start_on_a_running_pump_is_refused() -> None:
+    """The pump runs from t = 0; a pump-start would restart it from zero speed."""
+    with pytest.raises(InputError, match=r"--event: pump-start on a running pump \(it would "
+                                         r"restart from zero speed\); got 'pump-start at 3 s'.*"
+                                         r"runs from t = 0.*--initial startup"):
+        check_sequence(parse_events(["pump-start at 3 s"]))
+    r = runner.invoke(app, ["simulate", "--example", "thesis-as-built", "--event",
+                            "pump-start at 3 s"])
+    assert r.exit_code == 2 and "pump-start on a running pump" in r.stderr, r.output
+    check_sequence(parse_events(["pump-stop at 1 s", "pump-start at 3 s", "pump-stop at 5 s",
+                                 "pump-start at 7 s"]))  # a valid sequence
+
+
+def test_pump_stop_on_a_stopped_pump_is_refused() -> None:
+    with pytest.raises(InputError, match=r"pump-stop on a stopped pump; got 'pump-stop at 4 s'; "
+                                         r"expected a pump-start between it and 'pump-stop at "
+                                         r"1 s'"):
+        check_sequence(parse_events(["pump-stop at 1 s", "pump-stop at 4 s"]))
+
+
+@pytest.mark.parametrize("texts", [
+    ["pump-stop at 3 s", "pump-start at 3 s"],
+    ["relief-setting 50 bar at 3 s", "relief-setting 60 bar at 3 s"],
+    ["load 5 kN at 3 s", "load 10 kN at 3 s"],
+    ["load 5 kN from 2 s to 6 s", "load 10 kN at 4 s"],
+])
+def test_contradictory_events_are_refused(texts: list[str]) -> None:
+    with pytest.raises(InputError, match="two events contradict each other"):
+        check_sequence(parse_events(texts))
+
+
+def test_events_that_accumulate_are_fine_together() -> None:
+    check_sequence(parse_events(["valve-wear 2 at 3 s", "valve-wear 1.5 at 3 s",
+                                 "external-leak 1 L/min at 70 bar at 3 s",
+                                 "external-leak 1 L/min at 70 bar at 3 s",
+                                 "load 5 kN at 2 s", "load 6 kN at 4 s"]))
+
+
+def test_a_scenario_file_names_the_contradicting_event(tmp_path) -> None:
+    f = tmp_path / "s.toml"
+    f.write_text('events = ["relief-setting 50 bar at 3 s", "relief-setting 60 bar at 3 s"]\n',
+                 encoding="utf-8")
+    with pytest.raises(InputError, match=r"s\.toml › events\[1\]: two events contradict each "
+                                         r"other; got 'relief-setting 60 bar at 3 s'"):
+        load_scenario_toml(f, 0.05)
+
+
+def test_wear_of_a_leakage_the_design_lacks_is_refused(params) -> None:
+    no_pump_leak = params.replace(pump={"leakage_coefficient": 0.0})
+    with pytest.raises(InputError, match=r"--event: pump-wear on a pump without internal "
+                                         r"leakage.*simulation\.pump\.leakage_coefficient > 0"):
+        check_applicable(parse_events(["pump-wear 2 at 1 s"]), no_pump_leak)
+    tight = params.replace(servo_valve={"internal_leakage_coefficient": 0.0,
+                                        "pilot_leakage_coefficient": 0.0})
+    sc = Scenario("s", np.array([0.0]), np.array([0.0]), duration=2.0, interpolation=STEP,
+                  events=parse_events(["valve-wear 3 at 1 s"]))
+    with pytest.raises(InputError, match="valve-wear on a servo valve without leakage"):
+        simulate(tight, sc)  # before any solving
+    check_applicable(sc.events, params)  # the thesis valve leaks: fine

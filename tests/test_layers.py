@@ -18,20 +18,20 @@ import hydsize
 #: Bottom to top.  Units within one tuple may import each other.
 LAYERS: tuple[tuple[str, ...], ...] = (
     ("errors",),
-    ("units", "atomic", "json_safe", "fluid", "atmosphere", "roots", "examples", "checks",
-     "lazy"),
+    ("units", "units_table", "atomic", "json_safe", "fluid", "atmosphere", "roots", "examples",
+     "checks", "textfile", "ranges", "lazy"),
     ("components",),
     ("requirements",),
     ("simulation",),
     ("analysis", "batch"),  # linear analysis beside simulation; the batch engine above it
-    ("sweep", "envelope"),  # on the batch engine
+    ("sweep", "envelope", "assumptions"),  # on the batch engine
     ("sizing",),
     ("catalog",),
     ("design",),
     ("io",),  # reads and writes files only
     ("search",),  # building a design, and the design search (size --verify)
     ("design_check",),
-    ("report",),  # draws the results of the layers below: tables, figures, the sheet
+    ("report", "export"),  # draws the results of the layers below; the Hopsan export beside
     ("workflows",),  # one function per job: the CLI and the API call the same ones
     ("api", "cli"),
 )
@@ -91,7 +91,8 @@ WRITERS = ("write_text", "write_bytes", "savefig", "mkdir", "mkdtemp", "mkstemp"
 WRITING_UNITS = {"io", "atomic", "workflows"}
 #: Writers outside those units, each with its reason.
 WRITING_ELSEWHERE = {
-    "components/_kernel.py": "the compiled-kernel runtime's cache markers (issue 22 item 4)",
+    "simulation/runtime.py": "the compiled-kernel runtime: its cache folder, the ahead-of-time "
+                             "build's work folder and its unavailable.txt (issue 22 item 4)",
     "units.py": "pint's own definition cache folder",
     "report/figures/__init__.py": "figure_bytes: savefig into memory (io.BytesIO), no file",
 }

@@ -54,11 +54,12 @@ def test_pin_of_an_unknown_id_suggests_close_ids() -> None:
 
 
 def test_none_pass_diagnosis_names_the_common_criterion_and_fix() -> None:
-    sel = select_design(thesis_requirements(stroke=0.6), CATALOG)
+    # 3.1 m: longer than every bundled family orders (CGT3 2700 mm, CDT3 3000 mm)
+    sel = select_design(thesis_requirements(stroke=3.1), CATALOG)
     cyl = sel.roles["cylinder"]
     assert cyl.chosen is None and sel.passed is False
     assert "every cylinder candidate fails cylinder_stroke" in cyl.diagnosis
-    assert "≥ 600 mm" in cyl.diagnosis
+    assert "≥ 3100 mm" in cyl.diagnosis
     # no cylinder: sizing falls back to A_e (4.4)
     assert sel.sizing.cylinder_area == pytest.approx(sel.sizing.area_required)
     assert any("no cylinder selected" in n for n in sel.notes)
@@ -109,10 +110,16 @@ def test_relief_setting_above_supply_adds_a_reservoir_check() -> None:
 def test_relief_stage_rule_picks_the_smallest_covering_stage() -> None:
     sel = select_design(thesis_requirements(), CATALOG)
     rv = sel.roles["relief_valve"]
-    assert rv.chosen.id == "rexroth-dbd-6k1x-100"  # 70 bar: the 100 bar stage (RE 25402 p.2)
-    too_low = [e.part.id for e in rv.candidates if e.check("relief_range").passed is False]
-    assert sorted(too_low) == ["rexroth-dbd-6k1x-25", "rexroth-dbd-6k1x-50"]
+    # 70 bar: the 100 bar stage (RE 25402 p.2), the smallest size (NG6) among them; the
+    # threaded and the cartridge NG6 rank equal but for the id
+    assert rv.chosen.id == "rexroth-dbd-6g1x-100"
+    assert rv.ranking[:2] == ["rexroth-dbd-6g1x-100", "rexroth-dbd-6k1x-100"]
+    too_low = {e.part.id for e in rv.candidates if e.check("relief_range").passed is False}
+    assert too_low == {p.id for p in CATALOG.parts("relief_valve")
+                       if p.get("pressure_stage") in (25e5, 50e5)}
     assert all(e.check("relief_flow").passed is None for e in rv.candidates)  # flow NF
+    stages = [CATALOG.get(pid).get("pressure_stage") for pid in rv.ranking]
+    assert stages == sorted(stages)  # finest covering stage first
 
 
 def test_larger_load_moves_to_a_larger_pump_and_valve() -> None:
@@ -218,5 +225,22 @@ def test_hydraulic_frequency_of_the_cylinder() -> None:
     assert c.value == pytest.approx(1163.5, rel=1e-4) and c.limit == pytest.approx(18.0)
     assert c.passed is True
     heavy = select_design(thesis_requirements(moving_mass=1e5), CATALOG).roles["cylinder"]
-    c = heavy.candidates[0].check("hydraulic_frequency")
+    cgt3 = next(e for e in heavy.candidates if e.part.family == "rexroth-cgt3-ms2-50-22")
+    c = cgt3.check("hydraulic_frequency")
     assert c.value == pytest.approx(13.3, rel=2e-3) and c.passed is False
+
+
+def test_servo_valve_pressure_rating_against_the_system_pressure() -> None:
+    """valve_pressure: the G77x are rated 210 bar (chnfcs G77x table): at a 250 bar relief
+    setting they fail, and the choice moves to a valve whose rating is unknown (shown as
+    unknown, not passed); at 70 bar they pass."""
+    sel = select_design(thesis_requirements(), CATALOG)
+    sv = sel.roles["servo_valve"]
+    assert sv.evaluation.check("valve_pressure").passed is True  # 210 bar ≥ 70 bar
+    sel = select_design(thesis_requirements(relief_setting=250e5), CATALOG)
+    sv = sel.roles["servo_valve"]
+    g77x = [e for e in sv.candidates if e.part.series.startswith("G77")]
+    assert g77x and all(e.check("valve_pressure").passed is False for e in g77x)
+    assert "valve_pressure" in next(iter(g77x)).fixes
+    assert not sv.chosen.series.startswith("G77")
+    assert sv.evaluation.check("valve_pressure").passed is None

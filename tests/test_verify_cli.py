@@ -20,6 +20,10 @@ from hydsize.examples import example_text
 
 ROOT = Path(__file__).resolve().parents[1]
 ILLUSTRATIVE = str(ROOT / "docs" / "examples" / "illustrative-reservoir-catalog.toml")
+#: The thesis's own relief valve (its poppet and spring from the thesis, not estimated): the
+#: pinned designs below keep the circuit these regression figures were taken on.
+THESIS_RELIEF = "rexroth-dbd-6k1x-315"
+THESIS_ACCUMULATOR = "hydac-sm50p-0.38"
 runner = CliRunner()
 
 
@@ -65,7 +69,7 @@ def test_bundled_catalogues_cannot_verify_the_thesis() -> None:
 
 
 def test_json_keys_as_the_issue_lists(loop: tuple[dict[str, Any], Path]) -> None:
-    doc, _ = loop
+    doc, out = loop
     v = doc["verification"]
     assert {"verified", "designs", "candidates_simulated", "failures", "wall_time"} <= set(v)
     assert v["verified"] is True and doc["passed"] is True
@@ -77,7 +81,11 @@ def test_json_keys_as_the_issue_lists(loop: tuple[dict[str, Any], Path]) -> None
     assert d["parts"]["reservoir"] == "illustrative-reservoir-5bar"
     assert {"proportional_gain", "integral_gain"} <= set(d["controller"])
     assert {"runs", "pass_rate", "worst"} <= set(d["robustness"])
-    assert d["robustness"]["runs"] == 32  # 2⁴ corners of [tolerances] × 2 friction models
+    # 2⁴ corners of [tolerances] × 2 friction models, and each estimated parameter of the
+    # design's parts at both ends of its plausible range (docs/verify.md §5)
+    stored = tomllib.loads(out.read_text())["verification"]["robustness"]
+    assert d["robustness"]["runs"] == 32 + 2 * len(stored["estimates"])
+    assert len(stored["estimates"]) >= 1
     st = d["metrics"]["step"]["settling_time"]
     assert st["unit"] == "s" and st["value"] <= 1.0  # t_s of the thesis
     assert v["candidates_simulated"] >= len(v["designs"])
@@ -136,7 +144,8 @@ def test_designed_gain_passes_where_the_thesis_gain_fails(tmp_path: Path) -> Non
     --verify respects a given gain and only verifies it (exit 1), and designs one that
     passes when none is given."""
     pins = {"servo_valve": "moog-760-5gpm", "reservoir": "illustrative-reservoir-5bar",
-            "pump": "rexroth-a10vo-53-18", "relief_valve": "rexroth-dbd-6k1x-100"}
+            "pump": "rexroth-a10vo-53-18", "relief_valve": THESIS_RELIEF,
+            "accumulator": THESIS_ACCUMULATOR}
     given = requirements(tmp_path, "given.toml", selection=pins,
                          controller={"proportional_gain": "200 V/m"})
     r = run("size", str(given), "--verify", "--catalog", ILLUSTRATIVE, "--json", "--jobs", "1")
@@ -157,24 +166,23 @@ def test_designed_gain_passes_where_the_thesis_gain_fails(tmp_path: Path) -> Non
     assert run("simulate", str(out)).exit_code == 0
 
 
-def test_slew_limited_valve_keeps_the_stability_bound_and_shows_the_margin_short(
-        tmp_path: Path) -> None:
-    """The 2.5 gpm valve slews the thesis's cylinder against its load at ≈0.061 m/s, so the
-    50 mm step alone takes ≈0.81 s: no gain reaches (1 − 20 %)·1 s.  The search keeps the
-    stability bound K_P,max = K_v,max·A/K_q0 (docs/verify.md §2; one simulation), the design
-    verifies against t_s = 1 s, and the table says the 20 % target margin was not met."""
+def test_slow_valve_needs_a_gain_near_its_stability_bound(tmp_path: Path) -> None:
+    """The 2.5 gpm valve slews the thesis's cylinder slowly against its load: the gain that
+    settles the worst step within (1 − 20 %)·1 s lies close below the stability bound
+    K_P,max = K_v,max·A/K_q0 the rule starts from (docs/verify.md §2).  Regression values
+    (this model: the relief's spring chamber drained to T holds p_S ≈ 3 bar higher, issue
+    19): 2484 V/m of the bound's 3221 V/m, 0.798 s."""
     pins = {"servo_valve": "moog-760-2.5gpm", "reservoir": "illustrative-reservoir-5bar",
-            "pump": "rexroth-a10vo-53-18", "relief_valve": "rexroth-dbd-6k1x-100"}
+            "pump": "rexroth-a10vo-53-18", "relief_valve": THESIS_RELIEF,
+            "accumulator": THESIS_ACCUMULATOR}
     f = requirements(tmp_path, selection=pins, tolerances={"models": {}})  # 16 corners
-    r = run("size", str(f), "--verify", "--catalog", ILLUSTRATIVE, "--jobs", "1")
-    assert r.exit_code == 0, r.stdout
-    text = " ".join(r.stdout.split())
-    assert re.search(r"0\.8\d+ s \(1\d%, target", text), text  # the cell may wrap here
     rj = run("size", str(f), "--verify", "--catalog", ILLUSTRATIVE, "--jobs", "1", "--json")
+    assert rj.exit_code == 0, rj.stdout
     d = json.loads(rj.stdout)["verification"]["designs"][0]
     how = d["controller"]["how"]
-    assert "(stability bound)" in how and how.count("V/m →") == 1
-    assert 0.8 < d["metrics"]["step"]["settling_time"]["value"] <= 1.0
+    assert "from the rule's 3221 V/m" in how
+    assert d["controller"]["proportional_gain"] == pytest.approx(2484.0, rel=0.02)
+    assert 0.7 < d["metrics"]["step"]["settling_time"]["value"] <= 0.8
 
 
 def test_no_design_can_pass_exits_1_naming_the_nearest(tmp_path: Path) -> None:
@@ -183,7 +191,8 @@ def test_no_design_can_pass_exits_1_naming_the_nearest(tmp_path: Path) -> None:
     f = requirements(tmp_path, selection={"servo_valve": "moog-760-1gpm",
                                           "reservoir": "illustrative-reservoir-5bar",
                                           "pump": "rexroth-a10vo-53-18",
-                                          "relief_valve": "rexroth-dbd-6k1x-100"})
+                                          "relief_valve": THESIS_RELIEF,
+                                          "accumulator": THESIS_ACCUMULATOR})
     out = tmp_path / "nearest.toml"
     r = run("size", str(f), "--verify", "--catalog", ILLUSTRATIVE, "--jobs", "1", "-o", str(out))
     assert r.exit_code == 1
@@ -270,13 +279,14 @@ def test_further_scenario_is_verified_and_rechecked(tmp_path: Path) -> None:
 @pytest.mark.slow
 def test_a_larger_settling_margin_designs_more_gain_below_the_cavitation_bound(
         tmp_path: Path) -> None:
-    """A larger settling margin asks for a faster step, so more gain; but with more gain the
-    valve stays saturated longer on the load-aided retraction, the accumulator empties and
-    the meter-in chamber is drawn below vacuum.  The search must stop below the lowest gain
-    that cavitates (docs/verify.md §2) and keep the fastest gain under it: the design
-    verifies, without cavitation, though it cannot reach the 50 % margin."""
+    """A larger settling margin asks for a faster step, so more gain.  With the accumulator
+    charged on its isotherm at p_S (the one gas law, issue 19) the 5 gpm valve's fast gain no
+    longer empties it on the load-aided retraction: the 50 % target is reached, and no
+    chamber falls below vacuum (the search's cavitation bound itself is tested in
+    tests/test_search.py)."""
     pins = {"servo_valve": "moog-760-5gpm", "reservoir": "illustrative-reservoir-5bar",
-            "pump": "rexroth-a10vo-53-18", "relief_valve": "rexroth-dbd-6k1x-100"}
+            "pump": "rexroth-a10vo-53-18", "relief_valve": THESIS_RELIEF,
+            "accumulator": THESIS_ACCUMULATOR}
     f = requirements(tmp_path, selection=pins)
     designs = {}
     for margin in ("20 %", "50 %"):
@@ -291,31 +301,37 @@ def test_a_larger_settling_margin_designs_more_gain_below_the_cavitation_bound(
     step = high["metrics"]["step"]
     assert step["settling_time"]["value"] < low["metrics"]["step"]["settling_time"]["value"]
     assert step["pressure_min_abs"]["value"] > 0.0  # Pa abs: no node below vacuum
-    # the 50 % target (0.5 s) is not reached: the search was bounded by cavitation
-    how = high["controller"]["how"]
-    assert "no_cavitation" in how and "no K_P below" in how
-    assert step["settling_time"]["value"] > 0.5
-    # regression values of the model at the time of writing (issue 8's physics merged):
-    # 20 % → ≈426 V/m, 20 of 32 tolerance runs pass (load +20 % with a worn valve or the
-    # polynomial friction settle too late); 50 % → ≈851 V/m, at the cavitation edge, and
-    # some tolerance corners cavitate
-    assert k_low == pytest.approx(426.2, rel=0.02) and k_high == pytest.approx(851.0, rel=0.02)
-    assert low["robustness"]["pass_rate"] == pytest.approx(20 / 32)
+    assert step["settling_time"]["value"] <= 0.5  # the 50 % target
+    # regression values of this model (issue 19's physics; these pinned parts are the
+    # thesis's and the 760 5 gpm, whose estimates are the series' measured values, so
+    # issue 18's catalogues do not move them): 20 % → ≈ 408 V/m, 50 % → ≈ 969 V/m
+    assert k_low == pytest.approx(408.1, rel=0.02) and k_high == pytest.approx(969.1, rel=0.02)
+    # 24 of the 32 tolerance corners pass (the failing ones, 20 % more load with the
+    # polynomial friction, settle too late); the estimated parameters — the 5 gpm valve's
+    # frequency, internal and pilot leakage, and the illustrative reservoir's piston-pair
+    # mass — at both ends of their ranges: 8 runs, all pass
+    assert low["robustness"]["runs"] == 32 + 8
+    assert low["robustness"]["pass_rate"] == pytest.approx((24 + 8) / 40)
+    assert all(fr["values"].get("load_factor") == 1.2
+               for fr in low["robustness"]["failures"])
     assert not any("no_cavitation" in fr["failed"] for fr in low["robustness"]["failures"])
-    assert any("no_cavitation" in fr["failed"] for fr in high["robustness"]["failures"])
+    assert high["robustness"]["pass_rate"] == pytest.approx(1.0)
 
 
 def test_cavitation_diagnosis_in_engineering_units(tmp_path: Path) -> None:
-    """A given gain of 1500 V/m with the 5 gpm valve draws a chamber below vacuum (the
-    accumulator empties on the load-aided retraction): exit 1, the lowest pressure in bar
-    absolute against the limit, and what would fix it — no raw SI numbers."""
+    """Verified also on the pump-failure scenario, the 5 gpm design draws a chamber below
+    vacuum once the accumulator is empty and the load drives the piston back (the scenario
+    judges cavitation too, issue 19): exit 1, the lowest pressure in bar absolute against the
+    limit, and what would fix it — no raw SI numbers."""
     pins = {"servo_valve": "moog-760-5gpm", "reservoir": "illustrative-reservoir-5bar",
-            "pump": "rexroth-a10vo-53-18", "relief_valve": "rexroth-dbd-6k1x-100"}
+            "pump": "rexroth-a10vo-53-18", "relief_valve": THESIS_RELIEF,
+            "accumulator": THESIS_ACCUMULATOR}
     f = requirements(tmp_path, selection=pins, controller={"proportional_gain": "1500 V/m"})
-    r = run("size", str(f), "--verify", "--catalog", ILLUSTRATIVE, "--jobs", "1")
+    r = run("size", str(f), "--verify", "--catalog", ILLUSTRATIVE, "--jobs", "1",
+            "--scenario", "pump-failure")
     assert r.exit_code == 1
     text = " ".join(r.stdout.split())
-    assert "fails step:no_cavitation: lowest absolute pressure -" in text
+    assert "fails pump-failure:no_cavitation: lowest absolute pressure -" in text
     assert "bar abs, below the cavitation limit 0 bar abs" in text
     assert "a lower [controller] proportional_gain than 1500 V/m" in text
     assert not re.search(r"\d{6,}", text)  # no raw pascals such as -956193.47…

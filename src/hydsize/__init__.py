@@ -30,6 +30,7 @@ Layers (imports point one way only, bottom to top; tests/test_layers.py keeps it
     hydsize.report       drawing the results of the layers below: rich tables, matplotlib
                          figures, the HTML/Markdown calculation sheet, JSON, JUnit; it takes
                          plain result objects and computes, loads and writes nothing
+    hydsize.export       the Hopsan model of a design (docs/export.md), beside report
     hydsize.workflows    one function per job (size, verify, check, simulate, analyze,
                          sweep, report, catalog): typed inputs, options as a frozen
                          dataclass, a result object; every domain check and every file

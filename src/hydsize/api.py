@@ -46,12 +46,14 @@ if TYPE_CHECKING:  # for annotations only; imported lazily at run time
     from matplotlib.figure import Figure
 
     from hydsize.analysis.analyze import AnalysisResult
+    from hydsize.assumptions import LedgerResult
     from hydsize.catalog.loader import Catalog
     from hydsize.catalog.schema import Part
     from hydsize.catalog.select import DesignSelection
     from hydsize.checks import Check
     from hydsize.design_check import CheckReport
     from hydsize.envelope import EnvelopeResult
+    from hydsize.export.hopsan import HopsanExport
     from hydsize.io.design_file import LoadedDesign
     from hydsize.requirements import Requirements
     from hydsize.simulation.parameters import CircuitParameters
@@ -123,7 +125,7 @@ def read_requirements(path: StrPath) -> RequirementsFile:
 
 
 def example(name: str = "thesis") -> RequirementsFile:
-    """A bundled example's requirements: ``"thesis"`` or ``"thesis-as-built"``."""
+    """A bundled example's requirements: ``"thesis"``, ``"thesis-as-built"`` or ``"spoiler"``."""
     from hydsize.workflows.inputs import example_requirements
 
     return example_requirements(name)
@@ -295,6 +297,7 @@ class Design:
         events: Sequence[str] = (),
         altitude: QuantityLike | None = None,
         fluid_temperature: QuantityLike | None = None,
+        assumptions: bool = False,
         progress: Callable[[float], None] | None = None,
     ) -> SimulationRun:
         """Simulate the circuit in time and verify it (``hydsize simulate``).
@@ -321,8 +324,14 @@ class Design:
             Timed events added to the scenario (``"pump-stop at 3 s"``; docs/simulation.md
             §10), as ``--event``.
         altitude, fluid_temperature : quantity, optional
-            Altitude of operation (``"10000 m"``) and fluid temperature (``"-40 degC"``: the
-            design's named fluid at it); default: the design's.
+            Altitude of operation (``"10000 m"``) and fluid temperature (``"-40 degC"``, with
+            its scale: the design's named fluid at it; a float is kelvin); default: the
+            design's.
+        assumptions : bool
+            Also run the assumption ledger (``--assumptions``): every assumed parameter of
+            the design's ``[assumptions]`` at each end of its range, one at a time and the
+            adverse combination; the result's :attr:`SimulationRun.assumptions` says which
+            verdict it flips and where.
         progress : callable, optional
             Called with the fraction done (0…1).
 
@@ -331,8 +340,9 @@ class Design:
         Raises
         ------
         InputError
-            For an unknown scenario or initial state, a bad quantity, a value out of its
-            range, a reference that leaves the cylinder's stroke.
+            For an unknown scenario or initial state, a bad quantity, a value outside
+            ``simulate``'s ranges (:mod:`hydsize.ranges`, docs/cli.md §3), a reference that
+            leaves the cylinder's stroke, a bad stored range (with ``assumptions``).
         SimulationError
             When the solver fails (the message names the design, the time and the state).
         """
@@ -341,11 +351,10 @@ class Design:
 
         options = SimulateOptions.from_values(
             scenario=scenario, events=events, duration=duration, load=load, initial=initial,
-            rtol=rtol, altitude=altitude, fluid_temperature=fluid_temperature)
-        _announce_compilation()
-        result = _simulate(self._loaded, options, progress=progress).result
-        _report_compilation(result.solver.compile_time)
-        return SimulationRun(result, design=self)
+            rtol=rtol, altitude=altitude, fluid_temperature=fluid_temperature,
+            assumptions=assumptions)
+        run = _simulate(self._loaded, options, progress=progress)
+        return SimulationRun(run.result, design=self, assumptions=run.ledger)
 
     def envelope(
         self,
@@ -445,33 +454,20 @@ class Design:
             _as_catalog(catalogs)
         return report(source, cat, options)
 
+    def export_hopsan(self, path: StrPath, scenario: str | StrPath = "step", *,
+                      strict: bool = False) -> HopsanExport:
+        """Write a Hopsan model of the design (``hydsize export --hopsan``, docs/export.md).
 
-_compile_notice = {"registered": False, "reported": False}
+        The model is built from Hopsan's default component library, follows ``scenario``
+        (``"step"``, ``"aileron"``, ``"aileron-full"`` or a CSV file) and starts at the
+        pressurised hold; the file is written atomically.  The result holds the .hmf text,
+        the variable mapping (``to_json()``) and every difference from hydsize's model.
+        With ``strict`` a part with no Hopsan equivalent raises :class:`InputError`.
+        """
+        from hydsize.workflows.export import ExportOptions, export
 
-
-def _announce_compilation() -> None:
-    """Say on stderr, once per process, that the model is being compiled (a first run on a
-    machine waits several seconds for numba; later runs load the compiled code)."""
-    if _compile_notice["registered"]:
-        return
-    import sys
-
-    from hydsize.components import _kernel
-
-    _compile_notice["registered"] = True
-    _kernel.on_compile_start(lambda: print(
-        "hydsize: compiling the simulation model with numba, once on this machine (cached "
-        "for later runs); this takes several seconds ...", file=sys.stderr, flush=True))
-
-
-def _report_compilation(seconds: float) -> None:
-    import sys
-
-    from hydsize.components import _kernel
-
-    if _kernel.compiled_in_this_process() and not _compile_notice["reported"]:
-        _compile_notice["reported"] = True
-        print(f"hydsize: compiled in {seconds:.1f} s", file=sys.stderr, flush=True)
+        options = ExportOptions(hopsan=Path(path), scenario=str(scenario), strict=strict)
+        return export(self._loaded, options).exported
 
 
 def size(requirements: RequirementsFile | StrPath,
@@ -616,10 +612,14 @@ class SimulationRun:
         The simulator's own result object (states, signals, solver statistics, ...).
     design : Design | None
         The design simulated.
+    assumptions : LedgerResult | None
+        The assumption ledger, when asked for (``simulate(..., assumptions=True)``):
+        ``.robust``, ``.flips`` (verdict, parameter, range, flip point), ``.to_json()``.
     """
 
     result: SimulationResult
     design: Design | None = field(default=None, repr=False)
+    assumptions: LedgerResult | None = field(default=None, repr=False)
 
     @property
     def metrics(self) -> dict[str, Value]:
@@ -659,8 +659,12 @@ class SimulationRun:
         return TimeSeries(self.result)
 
     def to_json(self) -> dict[str, Any]:
-        """What ``hydsize simulate --json`` prints (without the ``design``/``outputs`` keys)."""
-        return self.result.to_json()
+        """What ``hydsize simulate --json`` prints (without the ``design``/``outputs`` keys;
+        with the ledger's ``"assumptions"`` when it ran)."""
+        doc = self.result.to_json()
+        if self.assumptions is not None:
+            doc["assumptions"] = self.assumptions.to_json()
+        return doc
 
     def to_frame(self) -> Any:
         """The time series as a pandas DataFrame indexed by time [s] (pandas is optional).

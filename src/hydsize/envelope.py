@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from hydsize.batch import ERROR, OK, Run, RunResult, run_batch
+from hydsize.ranges import ALTITUDE, DURATION, LOAD_FORCE, RTOL
 from hydsize.simulation.parameters import CircuitParameters, with_fluid
 from hydsize.simulation.result import VerificationLimits
 from hydsize.simulation.run import DEFAULT_RTOL
@@ -63,6 +64,13 @@ class EnvelopeResult:
         """True when every corner solved and passed every known verdict."""
         return all(r.ok and r.passed for r in self.results)
 
+    def verdict(self, strict: bool = False) -> bool:
+        """The envelope's one verdict: :attr:`passed`, and under ``strict`` no corner with an
+        unknown verdict (:func:`hydsize.checks.verdict`)."""
+        from hydsize.checks import verdict
+
+        return verdict(self.passed, [n for r in self.results for n in r.unknown], strict)
+
     @property
     def failed_to_run(self) -> list[RunResult]:
         """Corners that did not give metrics (bad input, solver failure, error)."""
@@ -73,10 +81,11 @@ class EnvelopeResult:
         """A corner failed for a reason that is neither bad input nor the solver."""
         return any(r.status == ERROR for r in self.results)
 
-    def to_json(self) -> dict[str, Any]:
-        """Corners with status, verdicts and metrics (SI; temperatures in K)."""
+    def to_json(self, strict: bool = False) -> dict[str, Any]:
+        """Corners with status, verdicts and metrics (SI; temperatures in K); ``"passed"`` is
+        :meth:`verdict` under ``strict``."""
         return {
-            "passed": self.passed,
+            "passed": self.verdict(strict),
             "corners": [{"altitude": c.altitude, "fluid_temperature": c.fluid_temperature,
                          **r.to_json()} for c, r in zip(self.corners, self.results,
                                                         strict=True)],
@@ -87,7 +96,19 @@ def envelope_runs(circuit: CircuitParameters, fluid: str | None, corners: Sequen
                   scenario: Scenario, *, limits: VerificationLimits | None = None,
                   duration: float | None = None, initial: str = "equilibrium",
                   load_force: float | None = None, rtol: float = DEFAULT_RTOL) -> list[Run]:
-    """One :class:`hydsize.batch.Run` per corner (``run_id`` = corner index)."""
+    """One :class:`hydsize.batch.Run` per corner (``run_id`` = corner index).
+
+    The duration, tolerance, load and each corner's altitude are checked against the ranges
+    ``simulate`` enforces (:mod:`hydsize.ranges`); :class:`InputError` outside them.
+    """
+    RTOL.check(rtol, key="rtol")
+    DURATION.check(duration, key="duration")
+    LOAD_FORCE.check(load_force, key="load")
+    if duration is None:
+        DURATION.check(scenario.duration, key="scenario",
+                       shown=f"{scenario.name}: {scenario.duration:g} s")
+    for c in corners:
+        ALTITUDE.check(c.altitude, key=ALTITUDE_KEY)
     runs = []
     for i, c in enumerate(corners):
         p = circuit.replace(load={"altitude": c.altitude})

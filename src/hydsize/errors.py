@@ -118,8 +118,26 @@ class ScenarioError(InputError):
     """A simulation scenario (CSV reference) is malformed."""
 
 
+class InputWarning(UserWarning):
+    """An input hydsize accepts but a user should reconsider (a Sobol' sample count that is
+    not a power of two).  The library warns; the CLI prints it on stderr as ``warning: …``."""
+
+
 class ParameterError(HydsizeError, ValueError):
-    """A physical parameter is out of its valid range (value, unit, limit in the message)."""
+    """A physical parameter is out of its valid range (value, unit, limit in the message).
+
+    ``field`` names the dataclass field when the check knows it (``check_range``), so that a
+    file's reader can name its key (:class:`ParameterInputError`).
+    """
+
+    def __init__(self, message: str = "", *, field: str | None = None) -> None:
+        super().__init__(message)
+        self.field = field
+
+
+class ParameterInputError(InputError, ParameterError):
+    """A parameter given in a file (or an API mapping) is out of its range: the message names
+    the file and the key (``simulation.<section>.<field>``), the value, unit and limit."""
 
 
 class SizingError(HydsizeError, ValueError):
@@ -128,3 +146,16 @@ class SizingError(HydsizeError, ValueError):
 
 class SimulationError(HydsizeError, RuntimeError):
     """The time-domain solver failed; the message gives the time reached and the bad state."""
+
+
+class HydsizeWarning(UserWarning):
+    """Base class of the warnings hydsize issues (the library warns; it does not print)."""
+
+
+class CompileNotice(HydsizeWarning):
+    """The simulator is being compiled, or where its compiled code is kept changed.
+
+    Issued once a process, around a wait of several seconds (a first run on a machine, or
+    after the model's sources changed); the command line shows it as one line on stderr.
+    A library user silences it with ``warnings.simplefilter("ignore", CompileNotice)``.
+    """

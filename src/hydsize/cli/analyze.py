@@ -24,7 +24,6 @@ from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
     _design_arg,
-    _import_pint,
 )
 
 #: Library keys of the errors → this command's option names.
@@ -68,7 +67,6 @@ def analyze_cmd(
     do not fail unless --strict), 1 when any fails, 2 for bad input, an inconsistent design
     or a design without a pressurised equilibrium, 3 for an internal error.
     """
-    _import_pint(arrays=True)
     _announce_first_compile()
     from hydsize.report.analysis import render_analysis
     from hydsize.report.verdict import render_unknown
@@ -84,7 +82,7 @@ def analyze_cmd(
         _print_json(result.to_json())
     else:
         console = _stdout()
-        render_analysis(result.result, console)
+        render_analysis(result.result, console, strict=strict)
         if result.written:
             console.print(f"wrote {len(result.written)} files to {out}")
         render_unknown(result.unknown, strict, console)

@@ -110,11 +110,6 @@ def handle_errors(func: F | None = None, /, *, options: Mapping[str, str] | None
     return decorate(func) if func is not None else decorate
 
 
-def _unknown_exit(passed: bool, unknown: list[str], strict: bool) -> int:
-    """The verdict's exit status: 1 when a criterion fails, or one is unknown under --strict."""
-    return EXIT_PASS if passed and not (strict and unknown) else EXIT_FAIL
-
-
 StrictOpt = Annotated[
     bool, typer.Option("--strict", help="Count criteria whose data is unknown (no catalogue "
                        "gives it) as failures: exit 1.  The same in size, check and simulate.")

@@ -17,7 +17,6 @@ from hydsize.cli.base import (
 )
 from hydsize.cli.common import (
     _catalog,
-    _import_pint,
 )
 
 catalog_app = typer.Typer(help="List and show the parts of the bundled and user catalogues.",
@@ -42,7 +41,6 @@ def catalog_list_cmd(
     json_out: JsonOpt = False,
 ) -> None:
     """List catalogue parts (id, type code, key data in engineering units; SI with --json)."""
-    _import_pint(arrays=False)
     from hydsize.report.selection import render_catalog_list
     from hydsize.report.verdict import render_overrides
     from hydsize.workflows.catalog import check_role
@@ -68,7 +66,6 @@ def catalog_show_cmd(
     json_out: JsonOpt = False,
 ) -> None:
     """Show one part: every value with its unit and source, derived values marked."""
-    _import_pint(arrays=False)
     from hydsize.report.selection import render_part
     from hydsize.workflows.catalog import part
 

@@ -23,7 +23,6 @@ from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
     _design_arg,
-    _import_pint,
 )
 
 
@@ -54,7 +53,6 @@ def check_cmd(
     since the design was written), 2 for bad input or an inconsistent design, 3 for an
     internal error.
     """
-    _import_pint(arrays=verify)  # --verify re-runs simulations: NumPy arrays meet pint
     if verify:
         _announce_first_compile()
     from hydsize.report.check import render_check
@@ -69,10 +67,15 @@ def check_cmd(
         _print_json(result.to_json())
     else:
         out = _stdout()
-        render_check(result.report, out)
+        render_check(result.report, out, strict_unknown=result.unknown if strict else (),
+                     passed=result.passed and not (strict and result.flipped))
         render_unknown(result.unknown, strict, out)
         if result.recheck is not None:
             from hydsize.report.search import render_recheck  # imports the search (NumPy)
 
             render_recheck(result.recheck, out)
+        if result.ledger is not None:
+            from hydsize.report.assumptions import render_assumptions
+
+            render_assumptions(result.ledger, out)
     raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)

@@ -21,7 +21,6 @@ from hydsize.cli.base import (
 from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
-    _import_pint,
     _one_source,
 )
 
@@ -54,9 +53,8 @@ def report_cmd(
     do not fail unless --strict), 1 when one fails, 2 for bad input (nothing written), 3 for
     an internal error.  See docs/report.md.
     """
-    _import_pint(arrays=True)
     _announce_first_compile()
-    from hydsize.report.verdict import render_unknown
+    from hydsize.report.verdict import render_report_verdict, render_unknown
     from hydsize.workflows.report import (
         ReportOptions,
         example_sheet_input,
@@ -72,4 +70,5 @@ def report_cmd(
     result = report(source, cat, options)
     err_console.print(f"wrote {', '.join(map(str, result.written))}")
     render_unknown(result.unknown, strict, err_console)
+    render_report_verdict(result.accepted, result.unknown, strict, err_console)
     raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)

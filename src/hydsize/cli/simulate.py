@@ -31,8 +31,6 @@ from hydsize.cli.common import (
     _complete_initial,
     _complete_scenario,
     _design_arg,
-    _import_pint,
-    _numba_without_blas_probe,
 )
 from hydsize.errors import renamed_text
 from hydsize.simulation.scenario_names import BUNDLED, PROFILES
@@ -43,7 +41,8 @@ if TYPE_CHECKING:  # imported lazily at run time: `hydsize --help` stays fast
 
 #: Library keys of the errors → this command's option names.
 OPTIONS = option_names("scenario", "duration", "load", "initial", "rtol", "out", "altitude",
-                       "fluid_temperature", "envelope", event="--event")
+                       "fluid_temperature", "envelope", "assumptions", "strict",
+                       event="--event")
 
 
 @app.command("simulate")
@@ -99,14 +98,22 @@ def simulate_cmd(
                                  "\"33000 ft\" (default: the design's).")
     ] = None,
     fluid_temperature: Annotated[
-        str | None, typer.Option("--fluid-temperature", help="Fluid temperature, e.g. "
-                                 "\"-40 degC\": the design's [environment] fluid's density, "
+        str | None, typer.Option("--fluid-temperature", help="Fluid temperature with its "
+                                 "scale, e.g. \"-40 degC\" or \"300 K\" (a bare number is "
+                                 "refused): the design's [environment] fluid's density, "
                                  "viscosity and bulk modulus at it (default: the design's).")
     ] = None,
     envelope: Annotated[
         bool, typer.Option("--envelope", help="Run every corner of the requirements' "
                            "[environment] altitude_range × fluid_temperature_range in one "
                            "batch and report each verdict at each corner.")
+    ] = False,
+    assumptions: Annotated[
+        bool, typer.Option("--assumptions", help="Also run the assumption ledger: every "
+                           "assumed parameter at each end of its stored range ([assumptions] "
+                           "of the design), one at a time and the adverse combination, and "
+                           "say which verdict it flips and where; the exit status stays the "
+                           "nominal verdicts' (a flip fails under --strict).")
     ] = False,
     catalog: CatalogOpt = None,
     json_out: JsonOpt = False,
@@ -119,10 +126,7 @@ def simulate_cmd(
     any fails, 2 for bad input, an inconsistent design or a solver failure, 3 for an
     internal error.
     """
-    _import_pint(arrays=True)
     _announce_first_compile()
-    _numba_without_blas_probe()
-    from hydsize.components import _kernel
     from hydsize.report.simulation import render_simulation
     from hydsize.report.verdict import render_unknown
     from hydsize.workflows.simulate import SimulateOptions
@@ -131,7 +135,7 @@ def simulate_cmd(
     options = SimulateOptions.from_values(
         scenario=scenario, events=event or (), duration=duration, load=load, initial=initial,
         rtol=rtol, altitude=altitude, fluid_temperature=fluid_temperature, out=out,
-        strict=strict)
+        assumptions=assumptions, strict=strict)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "simulate")
     if envelope:
@@ -143,15 +147,17 @@ def simulate_cmd(
             result = simulate_design(loaded, options, progress=progress)
     else:
         result = simulate_design(loaded, options)
-    solver = result.result.solver
-    if _kernel.compiled_in_this_process():
-        err_console.print(f"compiled in {solver.compile_time:.1f} s (solver "
-                          f"{solver.wall_time:.2f} s)", soft_wrap=True)
     if json_out:
         _print_json(result.to_json())
     else:
         console = _stdout()
-        render_simulation(result.result, console)
+        render_simulation(result.result, console, strict=strict,
+                          also_failed="an assumption flips a verdict (the ledger below)"
+                          if strict and result.flipped else "")
+        if result.ledger is not None:
+            from hydsize.report.assumptions import render_assumptions
+
+            render_assumptions(result.ledger, console)
         if result.written:
             console.print(f"wrote {len(result.written)} files to {out}")
         render_unknown(result.unknown, strict, console)
@@ -168,7 +174,7 @@ def _envelope(loaded: LoadedDesign, options: SimulateOptions, json_out: bool) ->
     if json_out:
         _print_json(res.to_json())
     else:
-        render_envelope(res.result, _stdout())
+        render_envelope(res.result, _stdout(), options.strict)
     if res.result.internal_error:
         raise typer.Exit(code=EXIT_INTERNAL)
     for r in res.result.failed_to_run:
@@ -177,4 +183,4 @@ def _envelope(loaded: LoadedDesign, options: SimulateOptions, json_out: bool) ->
                           soft_wrap=True)
     if res.result.failed_to_run:
         raise typer.Exit(code=EXIT_INPUT)
-    raise typer.Exit(code=EXIT_PASS if res.passed else EXIT_FAIL)
+    raise typer.Exit(code=EXIT_PASS if res.accepted else EXIT_FAIL)

@@ -25,7 +25,6 @@ from hydsize.cli.base import (
 from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
-    _import_pint,
     _requirements_arg,
 )
 from hydsize.errors import InputError
@@ -75,7 +74,9 @@ def size_cmd(
     ] = None,
     scheduler: Annotated[
         str | None, typer.Option("--scheduler", help="With --verify: a Dask scheduler "
-                                 "address (host:port) to run the simulations on.")
+                                 "address tcp://HOST:PORT or tls://HOST:PORT to run the "
+                                 "simulations on; it must be trusted (it runs hydsize's code "
+                                 "and returns pickled results, docs/sweep.md §5).")
     ] = None,
     settling_margin: Annotated[
         str | None, typer.Option("--settling-margin", help="With --verify: the designed gain "
@@ -92,7 +93,6 @@ def size_cmd(
     With --verify: 0 when a design verifies, 1 when none does (the nearest are
     diagnosed).
     """
-    _import_pint(arrays=verify)  # --verify simulates: NumPy arrays then meet pint
     if verify:
         _announce_first_compile()
     from hydsize.report.sizing import render_size
@@ -104,7 +104,7 @@ def size_cmd(
     cat = _catalog(catalog)
     if verify:
         _size_verify(req, cat, output, json_out, objective, scenario or [], jobs,
-                     scheduler, settling_margin)
+                     scheduler, settling_margin, strict)
     elif objective != "power" or scenario or jobs is not None or scheduler is not None \
             or settling_margin is not None:
         raise InputError("--objective, --scenario, --jobs, --scheduler and --settling-margin "
@@ -114,21 +114,23 @@ def size_cmd(
         _print_json(result.to_json())
     else:
         out = _stdout()
-        render_size(result.built, cat, output, out)
+        render_size(result.built, cat, output, out,
+                    strict_unknown=result.unknown if strict else ())
         render_unknown(result.unknown, strict, out)
     raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)
 
 
 def _size_verify(requirements: RequirementsFile, cat: Catalog, output: Path | None,
                  json_out: bool, objective: str, scenarios: list[str], jobs: int | None,
-                 scheduler: str | None, settling_margin: str | None) -> None:
+                 scheduler: str | None, settling_margin: str | None,
+                 strict: bool = False) -> None:
     """``size --verify`` (docs/verify.md): search, verify, rank; exit 0 or 1."""
     from hydsize.report.search import render_verify
     from hydsize.workflows.verify import VerifyOptions, verify
 
     options = VerifyOptions.from_values(objective=objective, scenarios=scenarios, jobs=jobs,
                                         scheduler=scheduler, settling_margin=settling_margin,
-                                        output=output)
+                                        output=output, strict=strict)
     if not json_out and sys.stderr.isatty():
         from hydsize.report.progress import search_progress
 
@@ -140,5 +142,6 @@ def _size_verify(requirements: RequirementsFile, cat: Catalog, output: Path | No
     if json_out:
         _print_json(result.to_json())
     else:
-        render_verify(result.search, cat, output, result.written is not None, _stdout())
+        render_verify(result.search, cat, output, result.written is not None, _stdout(),
+                      passed=result.accepted, unknown=result.unknown, strict=strict)
     raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)

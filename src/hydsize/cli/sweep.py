@@ -25,7 +25,6 @@ from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
     _design_arg,
-    _import_pint,
 )
 from hydsize.errors import InputError
 
@@ -56,7 +55,9 @@ def sweep_cmd(
     ] = None,
     scheduler: Annotated[
         str | None, typer.Option("--scheduler", help="Run on a Dask cluster: the scheduler's "
-                                 "address tcp://HOST:PORT (needs pip install 'hydsize[dask]').")
+                                 "address tcp://HOST:PORT or tls://HOST:PORT (needs pip install "
+                                 "'hydsize[dask]'); it must be trusted: it runs hydsize's code "
+                                 "and returns pickled results (docs/sweep.md §5).")
     ] = None,
     out: Annotated[
         Path | None, typer.Option("--out", help="Results folder (new; default SPEC-sweep or "
@@ -80,9 +81,9 @@ def sweep_cmd(
     and passes, 1 when any fails, 2 for bad input (nothing written), 130 on Ctrl-C (the
     finished runs are kept; continue with --resume).
     """
-    _import_pint(arrays=True)
     _announce_first_compile()
     from hydsize.report.sweep import render_sweep
+    from hydsize.report.verdict import render_warning
     from hydsize.workflows.sweep import SweepOptions, sweep
 
     given = list(files or [])
@@ -94,13 +95,18 @@ def sweep_cmd(
                            scheduler=scheduler, out=out, resume=resume, plots=plots)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "sweep")
+
+    def warned(note: str) -> None:
+        render_warning(note, err_console)
+
     if not json_out and sys.stderr.isatty():
         from hydsize.report.progress import sweep_progress
 
         with sweep_progress(err_console) as (on_start, on_result):
-            result = sweep(loaded, options, on_start=on_start, on_result=on_result)
+            result = sweep(loaded, options, on_start=on_start, on_result=on_result,
+                           on_warning=warned)
     else:
-        result = sweep(loaded, options)
+        result = sweep(loaded, options, on_warning=warned)
     if json_out:
         _print_json(result.to_json())
     else:

@@ -63,12 +63,42 @@ SIZING_STEPS: tuple[tuple[str, str, str, str, tuple[str, ...]], ...] = (
      ("req:bulk_modulus", "cylinder_area", "req:moving_mass")),
     ("valve_frequency_min", "ω_v,min", "", "ratio × ω_n", ("req:valve_frequency_ratio", "omega_n")),
 )
+#: A differential cylinder's steps (docs/model.md §2 "Differential cylinders"): they replace
+#: the rows of the same key and follow the chain.
+DIFFERENTIAL_STEPS: tuple[tuple[str, str, str, str, tuple[str, ...]], ...] = (
+    ("kv_required", "K_v", "(D.5)", "K_v = max(K_v,ext, K_v,ret)",
+     ("kv_required_extension", "kv_required_retraction")),
+    ("omega_h", "ω_h,min", "(D.8)", "ω_h,min = √(β(√A_A + √A_B)²/(L M))",
+     ("req:bulk_modulus", "cylinder_area", "rod_side_area", "req:moving_mass")),
+    ("cylinder_area_ratio", "φ", "catalogue", "φ = A_A / A_B", ("cylinder_area", "rod_side_area")),
+    ("rod_side_area_required", "A_e,B", "(D.9)", "A_e,B = (B · v_max + F_R) / p_L",
+     ("req:viscous_friction", "v_max", "req:retraction_load", "p_load")),
+    ("rod_side_area", "A_B", "catalogue", "A_B of the chosen cylinder ≥ A_e,B",
+     ("rod_side_area_required",)),
+    ("flow_required_retraction", "q_B", "(4.5)", "q_B = A_B · v_max", ("rod_side_area", "v_max")),
+    ("p_load_vmax_retraction", "p_L,ret", "(4.6)", "p_L,ret = (B · v_max + F_R) / A_B",
+     ("req:viscous_friction", "v_max", "req:retraction_load", "rod_side_area")),
+    ("kv_required_extension", "K_v,ext", "(D.5)", "q_A √((1 + r²/φ³)/2) / √(p_S − p_L)",
+     ("flow_required", "p_load_vmax", "cylinder_area_ratio")),
+    ("kv_required_retraction", "K_v,ret", "(D.5)", "r q_B √((1 + φ³/r²)/2) / √(p_S − p_L,ret)",
+     ("flow_required_retraction", "p_load_vmax_retraction", "cylinder_area_ratio")),
+    ("kv_required_matched", "K_v,r=φ", "(D.5)", "K_v with a spool matched to φ (r = φ)",
+     ("flow_required", "flow_required_retraction", "cylinder_area_ratio")),
+    ("chamber_pressure_a_rest", "p_A,0", "(D.1)", "p_A = (F_L + (p_S + p_T) A_B)/(A_A + A_B)",
+     ("req:load_force", "req:supply_pressure", "req:reservoir_pressure")),
+    ("chamber_pressure_b_rest", "p_B,0", "(D.1)", "p_B = p_S + p_T − p_A",
+     ("chamber_pressure_a_rest",)),
+    ("reversal_pressure_jump", "Δp_A,rev", "(D.4)", "|p_T + (φ/r)² Δp_B,ret − (p_S − Δp_A,ext)|",
+     ("req:supply_pressure", "req:load_force", "cylinder_area_ratio")),
+    ("omega_h_position", "x*", "(D.7)", "V_A/V_B = φ^{3/2}", ("cylinder_area_ratio",)),
+    ("differential_volume", "ΔV", "§3.6", "ΔV = (A_A − A_B) · L", ("cylinder_area", "rod_side_area")),
+)
 _REQ_UNITS = {"settling_time": "s", "max_step": "m", "supply_pressure": "Pa",
               "viscous_friction": "N*s/m", "load_force": "N", "flow_margin": "1",
               "pump_speed": "revolution/s", "kv_band_factor": "1", "reservoir_pressure": "Pa",
               "accumulator_precharge_fraction": "1", "accumulator_working_pressure": "Pa",
               "relief_cracking_pressure": "Pa", "bulk_modulus": "Pa", "moving_mass": "kg",
-              "valve_frequency_ratio": "1"}
+              "valve_frequency_ratio": "1", "retraction_load": "N"}
 _EXTRA_DISPLAY = {"rad/s": "rad/s", "N*s/m": "N*s/m", "N": "N", "s": "s",
                   "revolution/s": "rpm", "m**3": "cm**3", "m**3/rev": "cm**3"}
 
@@ -224,12 +254,17 @@ def _sizing_section(loaded: Any) -> Section:
             return f"{nm} = {_fmt_si(v, _REQ_UNITS.get(nm, '1'))}"
         return f"{key} = {_fmt_si(sz.get(key), SIZING_UNITS.get(key, '1'))}"
 
+    steps = list(SIZING_STEPS)
+    if sz.get("cylinder_area_ratio", 1.0) > 1.0:
+        diff = {step[0]: step for step in DIFFERENTIAL_STEPS}
+        steps = [diff.pop(step[0], step) for step in steps] + list(diff.values())
     rows = [[symbol, eq, formula, "; ".join(val(i) for i in inputs),
              _fmt_si(sz.get(key), SIZING_UNITS[key])]
-            for key, symbol, eq, formula, inputs in SIZING_STEPS if key in sz]
+            for key, symbol, eq, formula, inputs in steps if key in sz]
     return Section("sizing", "Sizing, step by step", [
         "The method of Furst & De Negri (2002) as the thesis applies it (docs/model.md §2), "
-        "with the chosen cylinder's area from (4.5) on. Equation numbers are the thesis's."],
+        "with the chosen cylinder's area from (4.5) on. Equation numbers are the thesis's; "
+        "(D.x) are hydsize's for a differential cylinder (docs/model.md §2)."],
         [Table(["symbol", "equation", "formula", "inputs", "result"], rows)])
 
 
@@ -478,8 +513,9 @@ def _provenance_section(doc: Mapping[str, Any], loaded: Any) -> Section:
         rows.append([f"{sec_name}.{fld}", txt, docu, str(where) or "edited or not recorded"])
     return Section("provenance", "Provenance of every simulation parameter", [
         "Where each value of the design's [simulation] tables comes from: a part's catalogue "
-        "data, the requirements, a setting of the selection, another part of the same series "
-        "(assumed), or the simulator's documented default with its source."],
+        "data, the requirements, a setting of the selection, an estimate by a stated rule from "
+        "the part's rated data (ESTIMATED, with its plausible range), or the simulator's "
+        "documented default with its source."],
         [Table(["parameter", "value", "meaning", "source"], rows)])
 
 
@@ -508,19 +544,26 @@ def build_report(loaded: Any, doc: Mapping[str, Any], selection: DesignSelection
                  result: Any | None, analysis: Any | None, *,
                  extras: Mapping[str, Any] | None = None, want_svg: bool = True,
                  want_png: bool = False, not_simulated: str = "not requested",
-                 not_analysed: str = "not requested") -> Report:
+                 not_analysed: str = "not requested", ledger: Any | None = None,
+                 not_ledgered: str = "") -> Report:
     """The calculation sheet of ``loaded`` (a LoadedDesign) and its raw ``doc``.
 
     ``selection`` is the selection re-run from the design's requirements on the catalogues
     in use; ``result`` the simulation of the step train (docs/simulation.md) and
     ``analysis`` the linear analysis (``hydsize analyze``), or None with the reason in
-    ``not_simulated`` / ``not_analysed``; ``extras`` the design file's result tables.
+    ``not_simulated`` / ``not_analysed``; ``ledger`` the assumption ledger on the step
+    train (:class:`hydsize.assumptions.LedgerResult`), or None with the reason in
+    ``not_ledgered`` (empty: the design stores no assumed parameter); ``extras`` the design
+    file's result tables.
     """
     generated = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M:%S")
+    from hydsize.report.assumptions import assumptions_section
+
     sections = [_requirements_section(loaded), _sizing_section(loaded),
                 _selection_section(loaded, selection), _parts_section(loaded),
                 _simulation_section(result, not_simulated, want_svg, want_png),
                 _analysis_section(analysis, not_analysed, want_svg, want_png),
+                assumptions_section(ledger, not_ledgered),
                 _extras_section(extras or {}), _provenance_section(doc, loaded),
                 _version_section(result, analysis, generated)]
     verdicts = [s.verdict for s in sections if s.verdict]
@@ -572,6 +615,23 @@ def render_html(report: Report) -> str:
 def render_markdown(report: Report, figure_dir: str) -> str:
     """The Markdown sheet; figures referenced as ``figure_dir/NAME.png``."""
     env = _environment(True)
-    links = {f.name: MarkdownSafe(f"![{f.caption}]({figure_dir}/{f.name}.png)")
+    links = {f.name: MarkdownSafe(markdown_image(f.caption, f"{figure_dir}/{f.name}.png"))
              for s in report.sections for f in s.figures}
     return env.get_template("report.md.j2").render(report=report, links=links)
+
+
+def markdown_image(alt: str, path: str) -> str:
+    """A CommonMark image ``![alt](dest)`` that every renderer reads, whatever the path holds.
+
+    The destination is percent-encoded (RFC 3986; a space is ``%20``, as in any URL), which
+    CommonMark, GitHub, Pandoc and the original Markdown.pl all read, rather than the
+    ``<…>`` form that only CommonMark-era renderers know; ``/`` stays a separator.  In the
+    alt text every ASCII punctuation character is backslash-escaped (CommonMark §2.4: it
+    stays literal, ``*x*`` is not emphasis and ``]`` does not end the text) and line ends
+    become spaces.
+    """
+    import string
+    from urllib.parse import quote
+
+    text = "".join("\\" + c if c in string.punctuation else c for c in " ".join(alt.split()))
+    return f"![{text}]({quote(path, safe='/')})"

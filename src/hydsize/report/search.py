@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -147,8 +148,11 @@ def render_search(result: SearchResult, console: Console, show: int = 10) -> Non
 
 
 def render_verify(result: SearchResult, catalog: Any, output: Path | None, written: bool,
-                  console: Console) -> None:
-    """``hydsize size --verify``: the search, and what was written to ``output``."""
+                  console: Console, *, passed: bool | None = None,
+                  unknown: Sequence[str] = (), strict: bool = False) -> None:
+    """``hydsize size --verify``: the search, what was written to ``output`` and the one
+    verdict ``passed`` (default: a design verifies; ``unknown`` the best design's unknown
+    verdicts, which fail under ``strict``)."""
     from hydsize.report.verdict import render_overrides
 
     render_overrides(catalog, console)
@@ -159,6 +163,10 @@ def render_verify(result: SearchResult, catalog: Any, output: Path | None, writt
                       f"written to {output}")
     elif output is not None:
         console.print(f"nothing written to {output}: no candidate design could be simulated")
+    ok = bool(result.verified) if passed is None else passed
+    console.print("verdict: " + ("PASS" if ok else "FAIL")
+                  + (" (unknown verdicts fail under --strict: " + ", ".join(unknown) + ")"
+                     if strict and unknown and result.verified else ""))
 
 
 def _settling_cell(o: DesignOutcome, target: float) -> str:

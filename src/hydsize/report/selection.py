@@ -7,6 +7,7 @@ pass / FAIL / unknown per criterion (value, limit, unit) and the diagnosis;
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 from rich.console import Console
@@ -152,8 +153,12 @@ def render_role(rs: RoleSelection, console: Console, catalog: Catalog | None = N
 
 
 def render_selection(sel: DesignSelection, console: Console,
-                     catalog: Catalog | None = None) -> None:
-    """Print the whole selection: every role, the settings, the notes, the verdict."""
+                     catalog: Catalog | None = None, *,
+                     strict_unknown: Sequence[str] = ()) -> None:
+    """Print the whole selection: every role, the settings, the notes, the verdict.
+
+    ``strict_unknown``: the unknown criteria that fail under ``--strict`` (empty without it):
+    the verdict shown is then FAIL, as the exit status (one verdict, issue 19)."""
     for role in ROLES:
         if role in sel.roles:
             render_role(sel.roles[role], console, catalog)
@@ -161,13 +166,17 @@ def render_selection(sel: DesignSelection, console: Console,
     for note in sel.notes:
         console.print(Text(f"note: {note}", style="dim"))
     verdict = Text("selection: ", style="bold")
-    verdict.append_text(Text("PASS", style="bold green") if sel.passed
+    ok = sel.passed and not strict_unknown
+    verdict.append_text(Text("PASS", style="bold green") if ok
                         else Text("FAIL", style="bold red"))
     failures = sel.failures()
     missing = [r for r in ROLES if r in sel.roles and sel.roles[r].chosen is None]
     if failures or missing:
         verdict.append("  (" + ", ".join(
             [f"{r}.{c.name}" for r, c in failures] + [f"{r}: none" for r in missing]) + ")")
+    if strict_unknown:
+        verdict.append("  (unknown, a failure under --strict: " + ", ".join(strict_unknown)
+                       + ")")
     console.print(verdict)
 
 
@@ -247,4 +256,31 @@ def render_part(part: Part, console: Console, catalog: Catalog | None = None) ->
                            style="dim"))
     if part.notes:
         console.print(Text(f"notes: {part.notes}", style="dim"))
+    _render_estimates(part, console)
+
+
+def _render_estimates(part: Part, console: Console) -> None:
+    """The simulation parameters no source gives for ``part``, estimated by a stated rule
+    (hydsize.catalog.estimate), with their plausible ranges; and those no rule can give."""
+    from hydsize.catalog.estimate import SIM_UNITS, estimate_part
+    from hydsize.units import to_unit
+
+    estimates, unavailable = estimate_part(part)
+    if estimates:
+        table = Table(title="estimated for the simulation (no source gives them)",
+                      header_style="bold")
+        for col in ("parameter", "estimate", "plausible range", "rule"):
+            table.add_column(col)
+        for (sec, fld), e in sorted(estimates.items()):
+            unit, disp = SIM_UNITS[(sec, fld)]
+
+            def shown(v: float, unit: str = unit, disp: str = disp) -> str:
+                return f"{to_unit(v, unit, disp):.4g} {pretty_unit(disp)}"
+
+            table.add_row(f"{sec}.{fld}", shown(e.value),
+                          f"{shown(e.low)} … {shown(e.high)}", f"ESTIMATED ({e.rule}): {e.how}")
+        console.print(table)
+    for (sec, fld), why in sorted(unavailable.items()):
+        console.print(Text(f"{sec}.{fld}: not estimated ({why}); a design with this part is "
+                           "not simulable until it is given", style="yellow"))
 

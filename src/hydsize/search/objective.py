@@ -28,8 +28,8 @@ OBJECTIVES: dict[Objective, str] = {
     Objective.MARGIN: "largest settling-time margin (t_s − worst settling time)/t_s, then "
                       "lowest installed power, then smaller parts",
     Objective.SIZE: "smaller parts (valve rated flow, pump displacement, relief stage, "
-                    "accumulator volume, cylinder area, reservoir area), then lowest "
-                    "installed power",
+                    "accumulator volume, cylinder area, reservoir area, relief nominal size), "
+                    "then lowest installed power",
 }
 
 

@@ -8,8 +8,8 @@ right-hand side the solver sees.  :func:`pack_parameters` flattens a
 
 Node balances (every flow booked at both of its nodes, docs/model.md §2 item 2):
 
-* A: dp_A/dt = β/V_A (q_PA − q_AT − A v_c)                                    (3.3)
-* B: dp_B/dt = β/V_B (A v_c + q_PB − q_BT)                                    (3.4)
+* A: dp_A/dt = β/V_A (q_PA − q_AT − A_A v_c)                                  (3.3)
+* B: dp_B/dt = β/V_B (A_B v_c + q_PB − q_BT)                                  (3.4)
 * S: dp_S/dt = β/V_S (q_pump − q_acc − q_rv,in − q_PA − q_PB − q_pilot + A_S ẋ_R)  (3.31)
 * T: dp_T/dt = β/V_T (q_rv,out + q_AT + q_BT + q_pilot − q_suction − A_T ẋ_R)      (3.34)
 * relief chamber (3.25), pump suction (3.19) and delivery (3.20) chambers.
@@ -29,10 +29,11 @@ from hydsize.components import orifice as ori
 from hydsize.components import pump as pmp
 from hydsize.components import relief_valve as rlf
 from hydsize.components import reservoir as res
+from hydsize.components import seal as sl
 from hydsize.components import servo_valve as sv
 from hydsize.components._kernel import kernel
 from hydsize.components.reservoir import damping_coefficient
-from hydsize.fluid import leakage_factor
+from hydsize.fluid import laminar_viscosity_factor
 from hydsize.simulation import events as ev
 from hydsize.simulation.parameters import CircuitParameters
 from hydsize.simulation.states import (
@@ -45,18 +46,26 @@ from hydsize.simulation.states import (
     K_ACC_OIL_COMP,
     K_ACC_P0,
     K_ACC_V0,
+    K_ACC_VGREF,
     K_AREA,
+    K_AREA_B,
     K_BETA,
     K_EVENTS,
     K_FBLEND,
     K_FMODEL,
     K_FV,
     K_K_EDGE,
+    K_K_EDGE_B,
     K_K_LEAK,
+    K_K_LEAK_B,
+    K_K_LEAK_LAM,
+    K_K_LEAK_LAM_B,
     K_K_PILOT,
     K_KI,
     K_KP,
     K_LOAD_CONST,
+    K_LOAD_MODE,
+    K_LOAD_RET,
     K_MASS,
     K_NU,
     K_OMEGA_V,
@@ -80,13 +89,18 @@ from hydsize.simulation.states import (
     K_R_AT,
     K_R_B,
     K_R_BV,
-    K_R_FC,
-    K_R_FS,
+    K_R_DELTA,
+    K_R_FCP_S,
+    K_R_FCP_T,
+    K_R_FPR_S,
+    K_R_FPR_T,
     K_R_MASS,
+    K_R_RATIO,
+    K_R_SIGMA0,
+    K_R_SIGMA1,
     K_R_STROKE,
     K_R_V_HP0,
     K_R_V_T0,
-    K_R_VREG,
     K_R_VS,
     K_RHO,
     K_RV_ALPHA,
@@ -169,6 +183,7 @@ from hydsize.simulation.states import (
     X_C,
     X_R,
     X_RV,
+    Z_R,
 )
 
 PIECEWISE_CONSTANT = 0
@@ -179,6 +194,18 @@ def nominal_reservoir_volume(p: CircuitParameters) -> float:
     """V_T at the initial fill [m³] (reservoir chamber, dead volume and return line)."""
     r = p.reservoir
     return p.lines.return_volume + r.dead_volume_low + r.low_pressure_area * r.initial_fill * r.stroke
+
+
+def reservoir_reference_breakaway(p: CircuitParameters) -> float:
+    """Breakaway friction F_S [N] of the bootstrap piston's two seals at the circuit's static
+    operating point, p_S at the relief cracking pressure (the pump compensator's setting for a
+    compensated pump) and p_T = p_S A_S/A_T (3.38): the force at which the seals' contact
+    deflection reaches the pre-sliding displacement (σ_0 = F_S/δ, components/seal.py)."""
+    r = p.reservoir
+    p_s = (p.pump.compensator_setting if p.pump.control == pmp.CONTROL_COMPENSATED
+           else p.relief_valve.cracking_pressure)
+    f_c = res.seal_coulomb_force(p.reservoir_seals, r, p_s, p_s * r.area_ratio)
+    return p.reservoir_seals.breakaway_ratio * f_c
 
 
 def pack_parameters(p: CircuitParameters, *, startup: bool, load_force: float,
@@ -196,6 +223,7 @@ def pack_parameters(p: CircuitParameters, *, startup: bool, load_force: float,
     q = np.zeros(N_PARAMS)
     q[K_BETA] = f.bulk_modulus
     q[K_AREA] = c.piston_area
+    q[K_AREA_B] = c.rod_side_area
     q[K_STROKE] = c.stroke
     q[K_MASS] = c.moving_mass
     q[K_V_A0] = c.dead_volume + ln.cylinder_line_volume
@@ -203,20 +231,28 @@ def pack_parameters(p: CircuitParameters, *, startup: bool, load_force: float,
     q[K_FV] = c.viscous_friction
     q[K_FMODEL] = c.friction_model
     q[K_FBLEND] = c.friction_blend_velocity
-    q[K_K_EDGE] = v.edge_flow_coefficient  # √2 K_v,cat, docs/model.md §2 item 1
-    leak = leakage_factor(f)  # laminar leakages scale with ν_ref/ν (docs/simulation.md)
-    q[K_K_LEAK] = v.internal_leakage_coefficient * leak
-    q[K_K_PILOT] = v.pilot_leakage_coefficient * leak
+    # √2 K_v,cat (docs/model.md §2 item 1) on the A edges, / flow ratio on the B edges; the
+    # spool's leakage split the same way, its laminar law scaled with ν_ref/ν, the pilot's
+    # orifice law not (components/servo_valve.py, issue 19)
+    e = v.edge_coefficients(f.kinematic_viscosity)
+    q[K_K_EDGE], q[K_K_EDGE_B] = e.edge_a, e.edge_b
+    q[K_K_LEAK], q[K_K_LEAK_B] = e.leak_a, e.leak_b
+    q[K_K_LEAK_LAM], q[K_K_LEAK_LAM_B] = e.laminar_a, e.laminar_b
+    q[K_K_PILOT] = v.pilot_leakage_coefficient
     q[K_OMEGA_V] = 2.0 * math.pi * v.natural_frequency
     q[K_XI_V] = v.damping_ratio
     q[K_U_NOM] = v.nominal_signal
     q[K_ACC_V0] = a.gas_volume
-    q[K_ACC_P0] = a.precharge_pressure
+    # the gas law's reference state: the pre-charge at the gas temperature (an empty
+    # accumulator); equilibrium_state moves it onto the isotherm at the initial p_S
+    q[K_ACC_P0] = a.precharge_at_gas_temperature
+    q[K_ACC_VGREF] = a.gas_volume
     q[K_ACC_GAMMA] = a.polytropic_exponent
     q[K_ACC_COEF] = cd * a.inlet_area * math.sqrt(2.0 / rho)  # (3.16)
     q[K_PUMP_D] = pu.displacement
     q[K_PUMP_N] = pu.speed
-    q[K_PUMP_KLEAK] = pu.leakage_coefficient * leak
+    q[K_PUMP_KLEAK] = pu.leakage_coefficient * laminar_viscosity_factor(
+        pu.leakage_reference_viscosity, f.kinematic_viscosity)  # laminar gaps (3.22)
     q[K_PUMP_SUC_COEF] = cd * pu.suction_port_area * math.sqrt(2.0 / rho)
     q[K_PUMP_OUT_COEF] = cd * pu.outlet_port_area * math.sqrt(2.0 / rho)
     q[K_PUMP_V_IN] = pu.chamber_volume + ln.suction_volume
@@ -250,11 +286,19 @@ def pack_parameters(p: CircuitParameters, *, startup: bool, load_force: float,
     q[K_STOP_DEPTH] = nu.contact_smoothing_depth
     q[K_ACC_EMPTY] = nu.accumulator_empty_volume
     q[K_LOAD_CONST] = load_force
-    q[K_R_FC] = r.seal_coulomb_force
-    q[K_R_FS] = r.seal_breakaway_force
-    q[K_R_VS] = r.seal_stribeck_velocity
-    q[K_R_BV] = r.seal_viscous_coefficient
-    q[K_R_VREG] = r.seal_regularisation_velocity
+    se = p.reservoir_seals
+    d_t, d_s = r.low_pressure_diameter, r.high_pressure_diameter
+    q[K_R_FPR_T] = se.preload_force(d_t)
+    q[K_R_FCP_T] = se.pressure_coefficient(d_t)
+    q[K_R_FPR_S] = se.preload_force(d_s)
+    q[K_R_FCP_S] = se.pressure_coefficient(d_s)
+    q[K_R_RATIO] = se.breakaway_ratio
+    q[K_R_VS] = se.stribeck_velocity
+    q[K_R_BV] = se.viscous_friction * r.seal_length
+    q[K_R_DELTA] = se.presliding_displacement
+    sigma0 = sl.contact_stiffness(reservoir_reference_breakaway(p), se.presliding_displacement)
+    q[K_R_SIGMA0] = sigma0
+    q[K_R_SIGMA1] = sl.contact_damping(sigma0, r.piston_mass)
     q[K_PUMP_RIPPLE] = pmp.THESIS_RIPPLE_AMPLITUDE if pu.ripple == 1.0 else 0.0
     q[K_PUMP_V0] = pu.chamber_volume
     q[K_PUMP_CONTROL] = pu.control
@@ -263,13 +307,15 @@ def pack_parameters(p: CircuitParameters, *, startup: bool, load_force: float,
     q[K_PUMP_PC_TAU] = pu.compensator_time_constant
     q[K_ACC_OIL_COMP] = a.oil_compressibility
     q[K_RV_AREA_LAW] = rv.area_law
-    q[K_RV_JET_CD] = cd if rv.flow_force == 1.0 else 0.0
+    q[K_RV_JET_CD] = rlf.jet_discharge_coefficient(rv, cd)  # κ c_d, 0 without the flow force
     q[K_RV_SPRING_CHAMBER] = rv.spring_chamber
     q[K_SUC_LEN] = ln.suction_line_length
     q[K_SUC_BORE] = ln.suction_line_bore
     q[K_SUC_ROUGH] = ln.suction_line_roughness
     q[K_NU] = f.kinematic_viscosity
     q[K_RHO] = rho
+    q[K_LOAD_MODE] = p.load.retraction
+    q[K_LOAD_RET] = p.load.retraction_force
     table = ev.event_table(events, ramp_time=pu.startup_ramp_time,
                            relief_x0_per_pa=rv.seat_area / rv.spring_stiffness)
     return np.concatenate((q, table))
@@ -354,6 +400,29 @@ def load_at(t: float, lt: np.ndarray, lf: np.ndarray, constant: float) -> float:
     return interp_clamped(t, lt, lf)
 
 
+@kernel
+def last_move(t: float, t_seg: float, rt: np.ndarray, rx: np.ndarray, kind: int) -> float:
+    """Direction of the reference's latest move at ``t`` [-]: +1 extending, −1 retracting.
+
+    A piecewise-constant reference moves at its samples (seen from the segment's start
+    ``t_seg``, as :func:`reference_at`); a linear one along its slopes.  Flat stretches keep
+    the direction of the move before them; +1 before the first move.
+    """
+    n = rx.shape[0]
+    if kind == PIECEWISE_CONSTANT:
+        i = np.searchsorted(rt, t_seg, side="right") - 1
+    else:
+        i = np.searchsorted(rt, t, side="right") - 1
+        if 0 <= i < n - 1 and rx[i + 1] != rx[i]:
+            return 1.0 if rx[i + 1] > rx[i] else -1.0
+    i = min(i, n - 1)
+    while i >= 1:
+        if rx[i] != rx[i - 1]:
+            return 1.0 if rx[i] > rx[i - 1] else -1.0
+        i -= 1
+    return 1.0
+
+
 @kernel(entry="void(f8, f8, f8[::1], f8[::1], f8[::1], f8[::1], i8, f8[::1], f8[::1], "
               "f8[::1], f8[::1])")
 def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarray,
@@ -367,6 +436,8 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
     p_rv, x_rv, v_rv, p_in, p_out = y[P_RV], y[X_RV], y[V_RV], y[P_IN], y[P_OUT]
     v_acc = y[V_ACC]
     f_load0 = load_at(t, lt, lf, q[K_LOAD_CONST])
+    if q[K_LOAD_MODE] == 1.0 and lt.shape[0] == 0 and last_move(t, t_seg, rt, rx, kind) < 0.0:
+        f_load0 = -q[K_LOAD_RET]  # the load opposes the retracting move (docs/model.md §3.1)
     ev_speed, ev_r_suc, ev_valve, ev_pump, rv_x0, k_ext, f_load = event_terms(
         t, t_seg, q, q[K_RV_X0], f_load0)
 
@@ -381,23 +452,26 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
     dydt[U_C] = y[DU_C]
     dydt[DU_C] = sv.spool_acceleration(u_n, y[U_C], y[DU_C], q[K_OMEGA_V], q[K_XI_V])
     u = sv.opening(y[U_C], q[K_U_NOM])
-    q_pa, q_at, q_pb, q_bt = sv.edge_flows(u, p_s, p_t, p_a, p_b, q[K_K_EDGE],
-                                           q[K_K_LEAK] * ev_valve, p_tr)
+    q_pa, q_at, q_pb, q_bt = sv.edge_flows_split(
+        u, p_s, p_t, p_a, p_b, q[K_K_EDGE], q[K_K_EDGE_B], q[K_K_LEAK] * ev_valve,
+        q[K_K_LEAK_B] * ev_valve, q[K_K_LEAK_LAM] * ev_valve, q[K_K_LEAK_LAM_B] * ev_valve,
+        p_tr)
     q_pilot = sv.pilot_leakage(p_s, p_t, q[K_K_PILOT] * ev_valve, p_tr)
 
     # --- cylinder (3.1)–(3.6) with end stops ---
     area = q[K_AREA]
+    area_b = q[K_AREA_B]
     stroke = q[K_STROKE]
     mass = q[K_MASS]
-    v_a, v_b = cyl.chamber_volumes(x_c, area, stroke, q[K_V_A0], q[K_V_B0])
+    v_a, v_b = cyl.chamber_volumes(x_c, area, area_b, stroke, q[K_V_A0], q[K_V_B0])
     f_fr = cyl.friction_force(v_c, q[K_FMODEL], q[K_FV], q[K_FBLEND])
     c_stop = 2.0 * q[K_STOP_ZETA] * math.sqrt(q[K_STOP_K] * mass)
     f_stop = (ori.contact_force(-0.5 * stroke - x_c, -v_c, q[K_STOP_K], c_stop, q[K_STOP_DEPTH])
               - ori.contact_force(x_c - 0.5 * stroke, v_c, q[K_STOP_K], c_stop, q[K_STOP_DEPTH]))
     dydt[X_C] = v_c
-    dydt[V_C] = cyl.piston_acceleration(p_a, p_b, area, f_fr, f_load, f_stop, mass)
+    dydt[V_C] = cyl.piston_acceleration(p_a, p_b, area, area_b, f_fr, f_load, f_stop, mass)
     dp_a = cyl.chamber_pressure_rate(beta, v_a, q_pa - q_at, area * v_c)  # (3.3)
-    dp_b = cyl.chamber_pressure_rate(beta, v_b, q_pb - q_bt, -area * v_c)  # (3.4)
+    dp_b = cyl.chamber_pressure_rate(beta, v_b, q_pb - q_bt, -area_b * v_c)  # (3.4)
 
     # --- pump (3.17)–(3.23) ---
     q_geo = (pmp.geometric_flow(q[K_PUMP_D], q[K_PUMP_N]) * pmp.speed_factor(t, q[K_PUMP_RAMP])
@@ -424,7 +498,8 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
     dp_out = beta / v_out * (q_geo - q_out - q_leak)  # (3.20)
 
     # --- accumulator (3.11)–(3.16) ---
-    p_gas = acc.gas_pressure(v_acc, q[K_ACC_V0], q[K_ACC_P0], q[K_ACC_GAMMA], q[K_P_AMB])
+    p_gas = acc.gas_pressure(v_acc, q[K_ACC_V0], q[K_ACC_P0], q[K_ACC_VGREF], q[K_ACC_GAMMA],
+                             q[K_P_AMB])
     q_acc = acc.accumulator_flow(ori.orifice_flow(q[K_ACC_COEF], p_s - p_gas, p_tr), v_acc,
                                  q[K_ACC_EMPTY])
     if q[K_ACC_OIL_COMP] == 1.0:  # (3.15): the oil in the accumulator is compressed too
@@ -462,7 +537,15 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
     f_rstop = (ori.contact_force(-x_r, -v_r, q[K_STOP_K], c_rstop, q[K_STOP_DEPTH])
                - ori.contact_force(x_r - r_stroke, v_r, q[K_STOP_K], c_rstop, q[K_STOP_DEPTH]))
     q_t_net = q_rv_out + q_at + q_bt + q_pilot - q_suc  # every flow into T but the piston's
-    f_seal = res.seal_friction(v_r, q[K_R_FC], q[K_R_FS], q[K_R_VS], q[K_R_BV], q[K_R_VREG])
+    # seal friction (components/seal.py): each seal at its own pressure, stick by the
+    # contact deflection z_R
+    f_c = (sl.coulomb_force(p_t, q[K_R_FPR_T], q[K_R_FCP_T])
+           + sl.coulomb_force(p_s, q[K_R_FPR_S], q[K_R_FCP_S]))
+    level = sl.stribeck_level(v_r, f_c, q[K_R_RATIO] * f_c, q[K_R_VS])
+    dz_r = sl.deflection_rate(v_r, y[Z_R], level, q[K_R_SIGMA0], q[K_R_DELTA])
+    dydt[Z_R] = dz_r
+    f_seal = sl.friction_force(y[Z_R], dz_r, v_r, q[K_R_SIGMA0], q[K_R_SIGMA1], q[K_R_BV],
+                               q[K_R_VS])
     # oil-column damping: on the piston's velocity relative to the one the flows impose
     # (q_T,net / A_T, at which p_T would hold still); no force in quasi-static motion
     f_col = q[K_R_B] * (v_r - q_t_net / a_t_res)
@@ -513,7 +596,7 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
     sig[S_Q_PILOT] = q_pilot
     sig[S_P_GAS] = p_gas
     sig[S_FRICTION] = f_fr
-    sig[S_FORCE] = (p_a - p_b) * area
+    sig[S_FORCE] = cyl.hydraulic_force(p_a, p_b, area, area_b)
     sig[S_V_A] = v_a
     sig[S_V_B] = v_b
     sig[S_V_S] = v_s
@@ -544,9 +627,9 @@ def geometric_volume(y: np.ndarray, q: np.ndarray) -> np.ndarray:
     Rows of ``y``: states.  Used by the fluid-volume balance (docs/simulation.md).
     """
     y = np.atleast_2d(y)
-    area, stroke = q[K_AREA], q[K_STROKE]
+    area, area_b, stroke = q[K_AREA], q[K_AREA_B], q[K_STROKE]
     v_a = q[K_V_A0] + area * (0.5 * stroke + y[:, X_C])
-    v_b = q[K_V_B0] + area * (0.5 * stroke - y[:, X_C])
+    v_b = q[K_V_B0] + area_b * (0.5 * stroke - y[:, X_C])
     v_t = q[K_R_V_T0] + q[K_R_AT] * y[:, X_R]
     v_s = q[K_V_S_LINE] + q[K_R_V_HP0] + q[K_R_AS] * (q[K_R_STROKE] - y[:, X_R])
     fixed = q[K_RV_VOL] + q[K_PUMP_V_IN] + q[K_PUMP_V_OUT]

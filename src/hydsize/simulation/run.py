@@ -9,16 +9,17 @@ from typing import Literal
 
 import numpy as np
 
-from hydsize.components._kernel import compile_seconds
-from hydsize.components.accumulator import fluid_volume_at
+from hydsize.components.accumulator import fluid_volume_at, reference_state
+from hydsize.components.cylinder import chamber_pressures_at_rest
 from hydsize.components.pump import CONTROL_COMPENSATED
 from hydsize.errors import SimulationError
 from hydsize.roots import solve_root
 from hydsize.simulation import metrics as _metrics
 from hydsize.simulation import model
-from hydsize.simulation.events import breakpoints
+from hydsize.simulation.events import breakpoints, check_applicable
 from hydsize.simulation.parameters import CircuitParameters
 from hydsize.simulation.result import SimulationResult, SolverInfo, VerificationLimits
+from hydsize.simulation.runtime import compile_seconds, compiled
 from hydsize.simulation.scenarios import STEP, Scenario
 from hydsize.simulation.solver import (
     METHOD,
@@ -33,6 +34,8 @@ from hydsize.simulation.states import (
     DU_C,
     E_INT,
     EPS_PUMP,
+    K_ACC_P0,
+    K_ACC_VGREF,
     K_RV_K,
     K_RV_X0,
     K_SEAT_K,
@@ -100,17 +103,16 @@ def startup_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, x0: 
     """At rest, pump about to start (stated consistent state, docs/simulation.md).
 
     All gauge pressures 0 except the cylinder chamber that carries the load (oil trapped by
-    the closed-centre valve: p_A = F_L/A for F_L > 0, p_B = −F_L/A for F_L < 0); cylinder at
+    the closed-centre valve: p_A = F_L/A_A for F_L > 0, p_B = −F_L/A_B for F_L < 0); cylinder at
     the reference, accumulator empty, poppet pressed into its seat by the spring preload,
     bootstrap piston at ``reservoir.initial_fill``.
     """
     y = np.zeros(N_STATES)
     y[X_C] = x0
-    area = p.cylinder.piston_area
     if load0 >= 0:
-        y[P_A] = load0 / area
+        y[P_A] = load0 / p.cylinder.piston_area
     else:
-        y[P_B] = -load0 / area
+        y[P_B] = -load0 / p.cylinder.rod_side_area
     y[X_R] = p.reservoir.initial_fill * p.reservoir.stroke
     y[X_RV] = -q[K_RV_K] * q[K_RV_X0] / (q[K_SEAT_K] + q[K_RV_K])  # seat force = spring force
     y[EPS_PUMP] = 1.0  # a compensated pump starts at full displacement
@@ -131,8 +133,15 @@ def equilibrium_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, 
     :mod:`hydsize.roots`) for every state except x_R (held at
     ``reservoir.initial_fill``: the circuit's fluid content) and V_comp; the node balance of T
     is dropped because it is implied by the others and conservation.  Start: relief poppet
-    passing the whole pump flow, p_T = p_S A_S/A_T, chamber pressures carrying F_L,
-    accumulator on its isentrope at p_S.
+    passing the whole pump flow, p_T = p_S A_S/A_T, chamber pressures carrying F_L at rest
+    (:func:`hydsize.components.cylinder.chamber_pressures_at_rest`), accumulator on its
+    isotherm at p_S.
+
+    The accumulator's gas has been charged slowly to the equilibrium's p_S: its state is on
+    the isotherm there, and the gas law's reference state in ``q`` (``states.K_ACC_P0``,
+    ``K_ACC_VGREF``) is moved to it, in place, so that the run's quick changes follow the
+    adiabat through it (components/accumulator.py, the one gas law).  The seals' contact
+    deflection z_R starts relaxed (0): p_T = p_S A_S/A_T holds exactly.
     """
     amb = p.load.ambient_pressure
     rv = p.relief_valve
@@ -168,10 +177,8 @@ def equilibrium_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, 
     p_t = p_s * p.reservoir.area_ratio
     y = np.zeros(N_STATES)
     y[X_C] = x0
-    pm = 0.5 * (p_s + p_t)
-    dp_load = load0 / p.cylinder.piston_area
-    y[P_A] = pm + 0.5 * dp_load
-    y[P_B] = pm - 0.5 * dp_load
+    y[P_A], y[P_B] = chamber_pressures_at_rest(p_s, p_t, load0, p.cylinder.piston_area,
+                                               p.cylinder.rod_side_area)
     y[P_S] = p_s
     y[P_T] = p_t
     y[P_RV] = p_s
@@ -189,10 +196,12 @@ def equilibrium_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, 
     # residuals in units of each state's scale per millisecond
     rscale = scales[ei] * 1e3
 
+    evaluate = compiled(model.evaluate)
+
     def resid(z: np.ndarray) -> np.ndarray:
         yy = y.copy()
         yy[fi] = z * scales[fi]
-        model.evaluate(0.0, 0.0, yy, q, arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, d, s)
+        evaluate(0.0, 0.0, yy, q, arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, d, s)
         return d[ei] / rscale
 
     sol = solve_root(resid, y[fi] / scales[fi])  # Newton; scipy's hybr if that fails
@@ -204,6 +213,13 @@ def equilibrium_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, 
             f"no pressurised equilibrium found ({why}); the balance of "
             f"{STATE_NAMES[ei[k]]} is off by {r[k]:.3g} scale/ms. Start from rest instead: initial='startup' (hydsize simulate --initial startup)")
     y[fi] = sol.x * scales[fi]
+    # the gas charged slowly to p_S: on the isotherm, the reference of the run's adiabat
+    # (at equilibrium q_acc = 0, so the rest of the solution does not depend on it)
+    p_ref, v_ref = reference_state(p.accumulator.precharge_at_gas_temperature,
+                                   p.accumulator.gas_volume, float(y[P_S]) + amb)
+    q[K_ACC_P0] = p_ref
+    q[K_ACC_VGREF] = v_ref
+    y[V_ACC] = p.accumulator.gas_volume - v_ref
     return y
 
 
@@ -260,6 +276,8 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
 
     Raises
     ------
+    InputError
+        An event on something ``params`` lacks (:func:`hydsize.simulation.events.check_applicable`).
     SimulationError
         If the solver fails: the message gives the time reached and the state that went bad.
     """
@@ -270,6 +288,7 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
     if not (rtol > 0 and atol > 0 and max_step > 0):
         raise ValueError("rtol, atol and max_step must be > 0")
     limits = limits or VerificationLimits()
+    check_applicable(scenario.events, params)
     jit_start = compile_seconds()
     if duration is None:
         duration = hold_deciding_duration(scenario, limits)
@@ -281,8 +300,8 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
     q = model.pack_parameters(params, startup=(initial == "startup"), load_force=f_const,
                               events=scenario.events)
     x0 = float(scenario.reference(0.0))
-    load0 = float(model.event_terms(0.0, 0.0, q, 0.0,
-                                    model.load_at(0.0, arr.lt, arr.lf, f_const))[6])
+    load0 = float(compiled(model.event_terms)(
+        0.0, 0.0, q, 0.0, compiled(model.load_at)(0.0, arr.lt, arr.lf, f_const))[6])
     if initial == "startup":
         y0 = startup_state(params, q, arr, x0, load0)
     else:
@@ -306,10 +325,10 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
     k = 0
     while k < len(chunk_ends):
         target = float(chunk_ends[k])
-        status, t, h, n, bad = integrate(t, target, y, h, rtol, atol, scales, max_step,
-                                         max_steps - int(counters[2]), q, arr.rt, arr.rx,
-                                         arr.kind, arr.lt, arr.lf, arr.tstops, out_t, out_tseg,
-                                         out_y, counters)
+        status, t, h, n, bad = compiled(integrate)(
+            t, target, y, h, rtol, atol, scales, max_step, max_steps - int(counters[2]), q,
+            arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, arr.tstops, out_t, out_tseg, out_y,
+            counters)
         if n:
             ts.append(out_t[:n].copy())
             tsegs.append(out_tseg[:n].copy())
@@ -327,7 +346,7 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
     time_arr = np.concatenate(ts)
     tseg_arr = np.concatenate(tsegs)
     y_arr = np.concatenate(ys)
-    _d, sig = model.signals_along(time_arr, tseg_arr, y_arr, q, arr.rt, arr.rx, arr.kind,
+    _d, sig = compiled(model.signals_along)(time_arr, tseg_arr, y_arr, q, arr.rt, arr.rx, arr.kind,
                                   arr.lt, arr.lf)
     geometric = model.geometric_volume(y_arr, q)
     resid = _metrics.volume_balance(y_arr, geometric)
@@ -345,8 +364,7 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
         time_arr, y_arr, scenario, params, limits.pump_inlet_min_abs,
         float(mets["pump_inlet_pressure_min"].value)))
     checks = _metrics.compute_checks(mets, limits)
-    if scenario.events or scenario.verdicts:
-        checks += _metrics.failure_checks(mets, limits, scenario)
+    checks += _metrics.failure_checks(mets, limits, scenario)
     info = SolverInfo(METHOD, rtol, atol, max_step, int(counters[0]), int(counters[1]),
                       int(counters[4]), int(counters[2]), int(counters[3]), wall, True,
                       f"reached t = {t_end:g} s", compile_seconds() - jit_start)

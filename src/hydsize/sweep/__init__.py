@@ -14,10 +14,17 @@ by :mod:`hydsize.report.sweep` and :mod:`hydsize.report.figures.sweep`.
 Layer: above :mod:`hydsize.batch` (whose runs it plans); no files.
 """
 
-from hydsize.sweep.plan import MAX_RUNS, SweepOutcome, SweepPlan, plan_sweep, summary_of
+from hydsize.sweep.plan import (
+    MAX_RUNS,
+    SweepOutcome,
+    SweepPlan,
+    plan_sweep,
+    spec_scenario,
+    summary_of,
+)
 from hydsize.sweep.spec import SweepSpec, Varied, merge_vary, parse_spec, parse_vary_option
 
 __all__ = [
     "MAX_RUNS", "SweepOutcome", "SweepPlan", "SweepSpec", "Varied", "merge_vary", "parse_spec",
-    "parse_vary_option", "plan_sweep", "summary_of",
+    "parse_vary_option", "plan_sweep", "spec_scenario", "summary_of",
 ]

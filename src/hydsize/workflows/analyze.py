@@ -8,8 +8,8 @@ from os import PathLike
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from hydsize.errors import InputError
-from hydsize.workflows.values import LOAD_MAX, QuantityLike, in_range, quantity
+from hydsize.ranges import LOAD_FORCE
+from hydsize.workflows.values import QuantityLike, quantity
 
 if TYPE_CHECKING:
     from hydsize.analysis.analyze import AnalysisResult
@@ -25,10 +25,11 @@ class AnalyzeOptions:
     Attributes
     ----------
     position : float
-        Reference position held [m] from mid-stroke; |position| < stroke / 2.
+        Reference position held [m] from mid-stroke, either side; |position| < stroke / 2
+        (checked against the design's stroke by :func:`analyze`).
     load : float, optional
-        Constant external load [N], 0 … :data:`~hydsize.workflows.values.LOAD_MAX`
-        (default: the design's).
+        Constant external load [N], :data:`hydsize.ranges.LOAD_FORCE` (0 … 100 MN;
+        default: the design's).
     step : float, optional
         Step of the linear vs nonlinear comparison [m], above 0 and inside the stroke from
         the position held (default: x_st).
@@ -36,6 +37,8 @@ class AnalyzeOptions:
         A new folder (in an existing one) for the Bode and step plots and analysis.json.
     strict : bool
         Checks whose limit is unknown count as failures.
+    shown : tuple
+        The position and step as written (``"-300 mm"``), for messages; not compared.
     """
 
     position: float = 0.0
@@ -43,12 +46,10 @@ class AnalyzeOptions:
     step: float | None = None
     out: Path | None = None
     strict: bool = False
+    shown: tuple[object, object] = field(default=(None, None), compare=False, repr=False)
 
     def __post_init__(self) -> None:
-        in_range(self.load, "load", 0.0, LOAD_MAX, " N")
-        if self.step is not None and not self.step > 0:
-            raise InputError("must not be zero or negative", key="step", value=self.step,
-                             expected="a positive length")
+        LOAD_FORCE.check(self.load, key="load")
 
     @classmethod
     def from_values(cls, *, position: QuantityLike | None = None,
@@ -57,9 +58,12 @@ class AnalyzeOptions:
                     strict: bool = False) -> AnalyzeOptions:
         """Options from the values people write (``position="10 mm"``, ``load="5 kN"``)."""
         pos = quantity(position, "m", "position", allow_zero=True, allow_negative=True)
-        return cls(position=pos or 0.0, load=quantity(load, "N", "load", allow_zero=True),
-                   step=quantity(step, "m", "step"), out=None if out is None else Path(out),
-                   strict=strict)
+        force = LOAD_FORCE.check(quantity(load, "N", "load", allow_zero=True,
+                                          allow_negative=True), key="load", shown=load)
+        return cls(position=pos or 0.0, load=force,
+                   step=quantity(step, "m", "step", allow_negative=True),
+                   out=None if out is None else Path(out), strict=strict,
+                   shown=(position, step))
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,12 +85,17 @@ class AnalyzeResult:
 
     @property
     def accepted(self) -> bool:
-        """Passed, and nothing unknown under ``strict`` (the CLI's exit status 0)."""
-        return self.passed and not (self.options.strict and self.unknown)
+        """The one verdict (:func:`hydsize.checks.verdict`): passed, and nothing unknown
+        under ``strict`` — what is shown, the JSON ``"passed"`` and the exit status 0."""
+        from hydsize.checks import verdict
+
+        return verdict(self.passed, self.unknown, self.options.strict)
 
     def document(self) -> dict[str, Any]:
-        """``analysis.json``: the analysis, the design, what is unknown."""
-        return self.result.to_json() | {"design": self.design.file, "unknown": self.unknown,
+        """``analysis.json``: the analysis (``"passed"``: :attr:`accepted`), the design,
+        what is unknown."""
+        return self.result.to_json() | {"passed": self.accepted, "design": self.design.file,
+                                        "unknown": self.unknown,
                                         "strict": self.options.strict}
 
     def to_json(self) -> dict[str, Any]:
@@ -124,17 +133,11 @@ def analyze(design: LoadedDesign, options: AnalyzeOptions | None = None) -> Anal
         from hydsize.io.folders import check_new_folder
 
         check_new_folder(options.out)
-    half = 0.5 * design.circuit().cylinder.stroke
+    from hydsize.analysis.analyze import check_operating_point
+
     pos = options.position
-    if abs(pos) >= half:
-        raise InputError("the position is outside the stroke", key="position",
-                         value=f"{pos * 1e3:g} mm",
-                         expected=f"|x| < {half * 1e3:g} mm from mid-stroke")
-    if options.step is not None and abs(pos) + options.step > half:
-        raise InputError("the step leaves the stroke", key="step",
-                         value=f"{options.step * 1e3:g} mm",
-                         expected=f"at most {(half - abs(pos)) * 1e3:g} mm from the position "
-                                  f"held (half the stroke is {half * 1e3:g} mm)")
+    check_operating_point(design.circuit().cylinder.stroke, pos, options.step,
+                          shown=options.shown)
     result = linear_analysis(design, step=options.step, position=pos, load_force=options.load)
     done = AnalyzeResult(design, result, options)
     if options.out is None:

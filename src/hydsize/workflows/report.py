@@ -2,7 +2,8 @@
 
 :func:`report` computes what the sheet shows — the selection re-run from the design's
 requirements on the catalogues in use, the step train simulated as ``hydsize simulate``
-does, the linear analysis of ``hydsize analyze`` — hands the results to
+does, the linear analysis of ``hydsize analyze``, the assumption ledger of the design's
+stored ranges (:mod:`hydsize.workflows.assumptions`) — hands the results to
 :func:`hydsize.report.html.build_report`, and writes the HTML (one self-contained file) or
 the Markdown (with its PNGs in ``REPORT_files/``) through :mod:`hydsize.io`.
 """
@@ -52,11 +53,16 @@ class ReportOptions:
         ``html`` or ``md``.
     strict : bool
         Verdicts whose data is unknown count as failures.
+    assumptions : bool
+        Run the assumption ledger of the design's stored ranges (``[assumptions]``) on the
+        step train for the section "What the verdicts rest on" (default; False: the section
+        says "not requested").
     """
 
     output: Path | None = None
     format: ReportFormat = ReportFormat.HTML
     strict: bool = False
+    assumptions: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "format",
@@ -133,8 +139,11 @@ class ReportResult:
 
     @property
     def accepted(self) -> bool:
-        """Passed, and nothing unknown under ``strict`` (the CLI's exit status 0)."""
-        return self.passed and not (self.options.strict and self.unknown)
+        """The one verdict (:func:`hydsize.checks.verdict`): passed, and nothing unknown
+        under ``strict`` — what is shown and the exit status 0."""
+        from hydsize.checks import verdict
+
+        return verdict(self.passed, self.unknown, self.options.strict)
 
 
 def report(source: SheetInput, catalog: Catalog, options: ReportOptions) -> ReportResult:
@@ -166,9 +175,16 @@ def report(source: SheetInput, catalog: Catalog, options: ReportOptions) -> Repo
     selection = select_design(design.requirements, catalog)
     result = simulate(design).result
     analysis = linear_analysis(design)
+    led = None
+    if options.assumptions and design.assumptions:
+        from hydsize.simulation.scenarios import step_train
+        from hydsize.workflows.assumptions import design_ledger
+
+        led = design_ledger(design, step_train(design.requirements.max_step))
     sheet = build_report(design, source.document, selection, result, analysis,
                          extras=source.extras, want_svg=fmt == ReportFormat.HTML,
-                         want_png=fmt == ReportFormat.MARKDOWN)
+                         want_png=fmt == ReportFormat.MARKDOWN, ledger=led,
+                         not_ledgered="" if options.assumptions else "not requested")
     if fmt == ReportFormat.HTML:
         from hydsize.atomic import write_text_atomic
 

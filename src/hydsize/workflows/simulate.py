@@ -4,7 +4,13 @@
 scenario and its events, the reference inside the stroke, the fluid at its temperature —
 and returns the :class:`PreparedRun` (circuit, scenario, limits) that :func:`simulate`
 solves once and :func:`envelope` at every corner of the environment envelope.  A further
-kind of run of the same design (an assumption study, say) starts from :func:`prepare` too.
+kind of run of the same design starts from :func:`prepare` too: the assumption ledger
+(:mod:`hydsize.workflows.assumptions`; ``SimulateOptions(assumptions=True)``, ``hydsize
+simulate --assumptions``).
+
+The verdict of every result is one (:func:`hydsize.checks.verdict`): what the command line
+shows, what ``to_json()`` writes as ``"passed"`` and the exit status, with and without
+``strict``.
 """
 
 from __future__ import annotations
@@ -17,18 +23,16 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from hydsize.errors import InputError
+from hydsize.ranges import ALTITUDE, DURATION, LOAD_FORCE, RTOL
 from hydsize.workflows.values import (
-    ALTITUDE_RANGE,
-    DURATION_MAX,
-    LOAD_MAX,
-    RTOL_RANGE,
     QuantityLike,
     choice,
-    in_range,
     quantity,
+    temperature,
 )
 
 if TYPE_CHECKING:
+    from hydsize.assumptions import LedgerResult
     from hydsize.envelope import EnvelopeResult
     from hydsize.io.design_file import LoadedDesign
     from hydsize.simulation.parameters import CircuitParameters
@@ -64,23 +68,29 @@ class SimulateOptions:
     events : tuple of str
         Timed events added to the scenario (``"pump-stop at 3 s"``; docs/simulation.md §10).
     duration : float, optional
-        Simulated time [s], above 0 and at most :data:`DURATION_MAX` (default: the
-        scenario's).
+        Simulated time [s], :data:`hydsize.ranges.DURATION` (above 0 and at most 3600 s;
+        default: the scenario's).
     load : float, optional
-        Constant external load [N], 0 … :data:`LOAD_MAX` (default: the design's).
+        Constant external load [N], :data:`hydsize.ranges.LOAD_FORCE` (0 … 100 MN;
+        default: the design's).
     initial : InitialState
         Start from the pressurised equilibrium, or from rest with the pump starting.
     rtol : float, optional
-        Solver relative tolerance [-], 1e-10 … 1e-2 (default
+        Solver relative tolerance [-], :data:`hydsize.ranges.RTOL` (1e-10 … 1e-2; default
         ``hydsize.simulation.run.DEFAULT_RTOL``).
     altitude : float, optional
-        Altitude of operation [m], −500 … 20 000 (default: the design's).
+        Altitude of operation [m], :data:`hydsize.ranges.ALTITUDE` (−500 … 20 000; default:
+        the design's).
     fluid_temperature : float, optional
         Fluid temperature [K]: the design's named fluid at it (default: the design's).
     out : Path, optional
         A new folder for the time series (CSV) and the plots (PNG); one run only.
+    assumptions : bool
+        Also run the assumption ledger (:mod:`hydsize.workflows.assumptions`): every
+        assumed parameter of the design's ``[assumptions]`` at each end of its range, one at
+        a time and the adverse combination; a flip fails only under ``strict``.
     strict : bool
-        Verdicts whose limit is unknown count as failures.
+        Verdicts whose limit is unknown, and a flip of the ledger, count as failures.
     """
 
     scenario: str | Scenario = "step"
@@ -92,6 +102,7 @@ class SimulateOptions:
     altitude: float | None = None
     fluid_temperature: float | None = None
     out: Path | None = None
+    assumptions: bool = False
     strict: bool = False
 
     def __post_init__(self) -> None:
@@ -100,10 +111,10 @@ class SimulateOptions:
         if isinstance(self.scenario, PathLike):
             object.__setattr__(self, "scenario", str(self.scenario))
         object.__setattr__(self, "events", tuple(self.events))
-        in_range(self.rtol, "rtol", *RTOL_RANGE, "")
-        in_range(self.duration, "duration", 0.0, DURATION_MAX, " s", low_open=True)
-        in_range(self.load, "load", 0.0, LOAD_MAX, " N")
-        in_range(self.altitude, "altitude", *ALTITUDE_RANGE, " m")
+        RTOL.check(self.rtol, key="rtol")
+        DURATION.check(self.duration, key="duration")
+        LOAD_FORCE.check(self.load, key="load")
+        ALTITUDE.check(self.altitude, key="altitude")
 
     @classmethod
     def from_values(cls, *, scenario: str | PathLike[str] | Scenario = "step",
@@ -111,20 +122,24 @@ class SimulateOptions:
                     load: QuantityLike | None = None, initial: str = "equilibrium",
                     rtol: float | None = None, altitude: QuantityLike | None = None,
                     fluid_temperature: QuantityLike | None = None,
-                    out: str | PathLike[str] | None = None,
+                    out: str | PathLike[str] | None = None, assumptions: bool = False,
                     strict: bool = False) -> SimulateOptions:
         """Options from the values people write: ``duration="12 s"``, ``load="5 kN"``,
-        ``altitude="33000 ft"``, ``fluid_temperature="-40 degC"`` (or SI floats)."""
+        ``altitude="33000 ft"``, ``fluid_temperature="-40 degC"`` (with its scale: a bare
+        number is refused), or SI floats; a value out of its range is named as written."""
+        initial = choice(InitialState, initial, "initial", "initial state")
+        RTOL.check(rtol, key="rtol")
+        dur = DURATION.check(quantity(duration, "s", "duration"), key="duration",
+                             shown=duration)
+        force = LOAD_FORCE.check(quantity(load, "N", "load", allow_zero=True,
+                                          allow_negative=True), key="load", shown=load)
+        alt = ALTITUDE.check(quantity(altitude, "m", "altitude", allow_zero=True,
+                                      allow_negative=True), key="altitude", shown=altitude)
         return cls(
             scenario=str(scenario) if isinstance(scenario, PathLike) else scenario,
-            events=tuple(events),
-            duration=quantity(duration, "s", "duration"),
-            load=quantity(load, "N", "load", allow_zero=True),
-            initial=initial,  # type: ignore[arg-type]  # checked in __post_init__
-            rtol=rtol,
-            altitude=quantity(altitude, "m", "altitude", allow_zero=True, allow_negative=True),
-            fluid_temperature=quantity(fluid_temperature, "K", "fluid_temperature"),
-            out=None if out is None else Path(out), strict=strict)
+            events=tuple(events), duration=dur, load=force, initial=initial, rtol=rtol,
+            altitude=alt, fluid_temperature=temperature(fluid_temperature, "fluid_temperature"),
+            out=None if out is None else Path(out), assumptions=assumptions, strict=strict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -168,7 +183,7 @@ def prepare(design: LoadedDesign, options: SimulateOptions | None = None) -> Pre
     ------
     InputError
         An unknown scenario or a bad scenario file; a reference that leaves the simulated
-        cylinder's stroke; a scenario longer than :data:`DURATION_MAX` without a
+        cylinder's stroke; a scenario longer than :data:`hydsize.ranges.DURATION` without a
         ``duration``; an event outside the simulated time; a fluid temperature without a
         named fluid, or outside the fluid's data; a design that lacks a parameter.
     """
@@ -192,10 +207,10 @@ def prepare(design: LoadedDesign, options: SimulateOptions | None = None) -> Pre
     sc = scenario_for(options.scenario, req.max_step)
     shown = options.scenario if isinstance(options.scenario, str) else sc.name
     dur = options.duration
-    if dur is None and sc.duration > DURATION_MAX:
+    if dur is None and sc.duration > DURATION.high:
         raise InputError("the scenario lasts longer than hydsize simulates", key="scenario",
                          value=f"{shown}: {sc.duration:g} s",
-                         expected=f"at most {DURATION_MAX:g} s; pass `duration` to simulate "
+                         expected=f"at most {DURATION.high:g} s; pass `duration` to simulate "
                                   "its beginning (docs/cli.md §3)")
     half = circuit.cylinder.stroke / 2
     reach = float(abs(sc.position).max())
@@ -216,40 +231,58 @@ def prepare(design: LoadedDesign, options: SimulateOptions | None = None) -> Pre
         from hydsize.simulation.events import check_times
 
         check_times(sc.events, dur, key="duration")
+    if options.assumptions:  # each stored range around this run's nominal values
+        from hydsize.simulation.parameters import assumed_parameters
+
+        assumed_parameters(circuit, design.assumptions, file=design.file)
     return PreparedRun(design, circuit, sc, limits, options)
 
 
 @dataclass(frozen=True, eq=False)
 class SimulateResult:
-    """One simulation of a design: the simulator's result and the files written."""
+    """One simulation of a design: the simulator's result, the files written and, with
+    ``assumptions``, the assumption ledger."""
 
     run: PreparedRun
     result: SimulationResult
     written: list[Path] = field(default_factory=list)
+    ledger: LedgerResult | None = None
 
     @property
     def passed(self) -> bool:
-        """No verdict fails (unknown ones do not fail)."""
+        """No judged verdict fails (unknown ones do not fail; a scenario's exclusions are
+        not judged)."""
         return self.result.passed
 
     @property
     def unknown(self) -> list[str]:
-        """Verdicts whose limit is unknown."""
-        return [c.name for c in self.result.checks if c.passed is None]
+        """Judged verdicts whose limit is unknown."""
+        return self.result.unknown
+
+    @property
+    def flipped(self) -> bool:
+        """The ledger ran and an assumption (or a combination) flips a verdict."""
+        return self.ledger is not None and not self.ledger.robust
 
     @property
     def accepted(self) -> bool:
-        """Passed, and nothing unknown under ``strict`` (the CLI's exit status 0)."""
-        return self.passed and not (self.run.options.strict and self.unknown)
+        """The one verdict (:func:`hydsize.checks.verdict`): passed, and under ``strict``
+        nothing unknown and no flip of the ledger — what is shown, the JSON ``"passed"``
+        and the exit status 0."""
+        strict = self.run.options.strict
+        return self.result.verdict(strict) and not (strict and self.flipped)
 
     def to_json(self) -> dict[str, Any]:
-        """What ``hydsize simulate --json`` prints (SI)."""
+        """What ``hydsize simulate --json`` prints (SI; ``"passed"`` is :attr:`accepted`)."""
         req = self.run.design.requirements
         doc = self.result.to_json()
+        doc["passed"] = self.accepted
         doc["design"] = self.run.design.file
         doc["outputs"] = [str(p) for p in self.written]
         doc["unknown"] = self.unknown
         doc["strict"] = self.run.options.strict
+        if self.ledger is not None:
+            doc["assumptions"] = self.ledger.to_json()
         fluid = self.run.circuit.fluid
         doc["fluid"] = {"name": req.fluid_name, "temperature": self.run.fluid_temperature,
                         **{k: getattr(fluid, k) for k in
@@ -259,9 +292,11 @@ class SimulateResult:
 
 def simulate(design: LoadedDesign, options: SimulateOptions | None = None, *,
              progress: Callable[[float], None] | None = None) -> SimulateResult:
-    """Simulate ``design`` once and verify it; write ``options.out`` when given.
+    """Simulate ``design`` once and verify it; write ``options.out`` when given; with
+    ``options.assumptions`` run the assumption ledger of the design's stored ranges on the
+    same scenario and options (:func:`hydsize.workflows.assumptions.ledger`).
 
-    ``progress`` is called with the fraction simulated (0 … 1).
+    ``progress`` is called with the fraction simulated (0 … 1) of the nominal run.
 
     Raises
     ------
@@ -288,7 +323,12 @@ def simulate(design: LoadedDesign, options: SimulateOptions | None = None, *,
     except SimulationError as exc:
         raise SimulationError(f"{design.file}: {exc}") from None
     written = write_outputs(result, options.out) if options.out is not None else []
-    return SimulateResult(run, result, written)
+    led = None
+    if options.assumptions:
+        from hydsize.workflows.assumptions import ledger
+
+        led = ledger(run)
+    return SimulateResult(run, result, written, led)
 
 
 def write_outputs(result: SimulationResult, out_dir: Path) -> list[Path]:
@@ -323,11 +363,15 @@ class EnvelopeRun:
 
     @property
     def accepted(self) -> bool:
-        return self.passed
+        """The one verdict: :attr:`passed`, and under ``strict`` no corner with an unknown
+        verdict (:meth:`hydsize.envelope.EnvelopeResult.verdict`)."""
+        return self.result.verdict(self.run.options.strict)
 
     def to_json(self) -> dict[str, Any]:
         """What ``hydsize simulate --envelope --json`` prints (SI; temperatures in K)."""
-        return self.result.to_json() | {"design": self.run.design.file}
+        strict = self.run.options.strict
+        return self.result.to_json(strict) | {"design": self.run.design.file,
+                                              "strict": strict}
 
 
 def envelope(design: LoadedDesign, options: SimulateOptions | None = None, *,
@@ -341,12 +385,20 @@ def envelope(design: LoadedDesign, options: SimulateOptions | None = None, *,
     Raises
     ------
     InputError
-        As :func:`prepare`; ``out`` given (an envelope has several runs); requirements
-        without an envelope.
+        As :func:`prepare`; ``out`` or ``assumptions`` given (an envelope has several
+        runs); requirements without an envelope.
     """
     from hydsize.envelope import envelope_corners, simulate_envelope
 
     options = options or SimulateOptions()
+    if options.assumptions:
+        import dataclasses
+
+        prepare(design, dataclasses.replace(options, assumptions=False))
+        raise InputError("`assumptions` runs one design's ledger; an envelope has several "
+                         "corners", key="assumptions",
+                         hint="Drop `envelope`, or run the ledger at one corner with "
+                              "`altitude` and `fluid_temperature`")
     run = prepare(design, options)
     req = design.requirements
     if options.out is not None:

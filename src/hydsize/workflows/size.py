@@ -58,8 +58,11 @@ class SizeResult:
 
     @property
     def accepted(self) -> bool:
-        """Passed, and nothing unknown under ``strict`` (the CLI's exit status 0)."""
-        return self.passed and not (self.options.strict and self.unknown)
+        """The one verdict (:func:`hydsize.checks.verdict`): passed, and nothing unknown
+        under ``strict`` — what is shown, the JSON ``"passed"`` and the exit status 0."""
+        from hydsize.checks import verdict
+
+        return verdict(self.passed, self.unknown, self.options.strict)
 
     @cached_property
     def design(self) -> LoadedDesign:
@@ -69,7 +72,7 @@ class SizeResult:
         return as_read_back(self.built.document, self.requirements.source)
 
     def to_json(self) -> dict[str, Any]:
-        """What ``hydsize size --json`` prints (SI)."""
+        """What ``hydsize size --json`` prints (SI; ``"passed"``: :attr:`accepted`)."""
         from hydsize.report.sizing import sizing_to_json
 
         sel = self.built.selection
@@ -81,7 +84,7 @@ class SizeResult:
             "settings": sel.settings,
             "overrides": [list(o) for o in self.catalog.overrides],
             "design_file": str(out) if out else None,
-            "passed": sel.passed,
+            "passed": self.accepted,
             "unknown": self.unknown,
             "strict": self.options.strict,
         }

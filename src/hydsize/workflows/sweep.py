@@ -98,6 +98,9 @@ class SweepResult:
     plan: SweepPlan
     outcome: SweepOutcome
     options: SweepOptions = field(default_factory=SweepOptions)
+    #: What the plan warned about (:class:`hydsize.errors.InputWarning`: a Sobol' sample
+    #: count that is not a power of two), as messages.
+    warnings: tuple[str, ...] = ()
 
     @property
     def passed(self) -> bool:
@@ -114,31 +117,48 @@ class SweepResult:
         return o.summary | {
             "results_file": str(o.out_dir / "runs.csv"), "design": self.design.file,
             "spec": self.plan.spec.describe(), "resumed": o.resumed,
-            "outputs": [str(p) for p in o.files]}
+            "warnings": list(self.warnings), "outputs": [str(p) for p in o.files]}
 
 
-def plan(design: LoadedDesign, options: SweepOptions) -> SweepPlan:
-    """The spec read, the ``vary`` entries merged, every run planned (nothing runs)."""
+def plan(design: LoadedDesign, options: SweepOptions, *,
+         on_warning: Callable[[str], None] | None = None) -> SweepPlan:
+    """The spec read, the ``vary`` entries merged, every run planned (nothing runs).
+
+    What the plan warns about (:class:`hydsize.errors.InputWarning`) is handed to
+    ``on_warning`` as a message when it is given, else issued with :func:`warnings.warn`.
+    """
+    import warnings
+
     from hydsize.design import verification_limits
+    from hydsize.errors import InputWarning
     from hydsize.io.requirements_file import read_toml
-    from hydsize.simulation.scenarios import scenario_named
-    from hydsize.sweep import SweepSpec, merge_vary, parse_spec, plan_sweep
+    from hydsize.sweep import SweepSpec, merge_vary, parse_spec, plan_sweep, spec_scenario
 
     spec = (parse_spec(read_toml(options.spec), file=str(options.spec))
             if options.spec is not None else SweepSpec())
     spec = merge_vary(spec, options.vary)
     limits = verification_limits(design.requirements, design.parts)
-    sc = scenario_named(spec.scenario, design.requirements.max_step, key="sweep.scenario")
-    return plan_sweep(spec, design.circuit(), sc, limits, design.file)
+    sc = spec_scenario(spec, design.requirements.max_step)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", InputWarning)
+        the_plan = plan_sweep(spec, design.circuit(), sc, limits, design.file)
+    for w in caught:
+        if on_warning is not None and issubclass(w.category, InputWarning):
+            on_warning(str(w.message))
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+    return the_plan
 
 
 def sweep(design: LoadedDesign, options: SweepOptions, *,
           on_start: Callable[[list[RunResult], int], None] | None = None,
-          on_result: Callable[[RunResult], None] | None = None) -> SweepResult:
+          on_result: Callable[[RunResult], None] | None = None,
+          on_warning: Callable[[str], None] | None = None) -> SweepResult:
     """Plan and run a sweep of ``design`` into ``options.out_dir``.
 
     ``on_start(kept_rows, total)`` is called once before the runs start (``kept_rows``: the
-    rows a resumed sweep keeps), ``on_result`` with each new row.
+    rows a resumed sweep keeps), ``on_result`` with each new row, ``on_warning`` with what
+    the plan warns about (:func:`plan`; the result's ``warnings`` lists it too).
 
     Raises
     ------
@@ -150,7 +170,21 @@ def sweep(design: LoadedDesign, options: SweepOptions, *,
     """
     from hydsize.batch import make_executor, stop_executor
 
-    the_plan = plan(design, options)
+    notes: list[str] = []
+
+    def warned(message: str) -> None:
+        notes.append(message)
+        if on_warning is not None:
+            on_warning(message)
+
+    the_plan = plan(design, options, on_warning=warned)
+    if on_warning is None:
+        import warnings
+
+        from hydsize.errors import InputWarning
+
+        for note in notes:
+            warnings.warn(note, InputWarning, stacklevel=2)
     out_dir = options.out_dir
     check_out_dir(out_dir, options.resume)
     executor = make_executor(options.jobs, options.scheduler)
@@ -165,7 +199,7 @@ def sweep(design: LoadedDesign, options: SweepOptions, *,
     finally:
         if not interrupted:
             executor.shutdown(wait=False, cancel_futures=True)
-    return SweepResult(design, the_plan, outcome, options)
+    return SweepResult(design, the_plan, outcome, options, tuple(notes))
 
 
 def check_out_dir(out_dir: Path, resume: bool) -> None:

@@ -3,8 +3,8 @@
 Where a person gives a value — on the command line or to the API — it is a string with
 units (``"12 s"``; a bare number is read in the SI unit: ``"12"`` is 12 s), a pint quantity,
 or a float already in SI.  :func:`quantity` reads all three with one set of messages, named
-by the option's library key; the jobs check the ranges (:func:`in_range`), so the command
-line and the API refuse the same values alike.
+by the option's library key; the jobs check the ranges (:mod:`hydsize.ranges`), so the
+command line and the API refuse the same values alike.
 """
 
 from __future__ import annotations
@@ -13,17 +13,19 @@ import math
 from enum import StrEnum
 from typing import Any, TypeVar
 
+from hydsize import ranges as _ranges
 from hydsize.errors import InputError
 
 #: A value a person writes: ``"12 s"``, a pint quantity, or a float already in SI.
 QuantityLike = Any
 E = TypeVar("E", bound=StrEnum)
 
-#: Option ranges (docs/cli.md §3): refused at once outside them.
-RTOL_RANGE = (1e-10, 1e-2)
-DURATION_MAX = 3600.0  # [s]: 12 × the longest bundled scenario (aileron-full, 300 s)
-LOAD_MAX = 1e8  # [N]: the requirements' load.force range
-ALTITUDE_RANGE = (-500.0, 20_000.0)  # [m]: the ISA range of hydsize.atmosphere
+#: Option ranges (docs/cli.md §3), for callers of these names: the rules themselves are
+#: :mod:`hydsize.ranges`, one per kind of value, shared by every command and the API.
+RTOL_RANGE = (_ranges.RTOL.low, _ranges.RTOL.high)
+DURATION_MAX = _ranges.DURATION.high  # [s]
+LOAD_MAX = _ranges.LOAD_FORCE.high  # [N]
+ALTITUDE_RANGE = (_ranges.ALTITUDE.low, _ranges.ALTITUDE.high)  # [m]
 SETTLING_MARGIN_RANGE = (0.0, 0.9)  # [-] of t_s
 
 
@@ -65,16 +67,27 @@ def quantity(value: QuantityLike | None, unit: str, key: str, *, allow_zero: boo
                           allow_negative=allow_negative, bare_unit=unit)
 
 
-def in_range(value: float | None, key: str, low: float, high: float, unit: str,
-             low_open: bool = False) -> None:
-    """Refuse ``value`` outside ``low`` … ``high`` (``unit`` as shown, e.g. ``" s"``)."""
+def temperature(value: QuantityLike | None, key: str) -> float | None:
+    """A temperature [K] (None stays None): a string or pint quantity with its scale
+    (``"-40 degC"``, ``"300 K"``; a bare number is refused, it could be K, °C or °F:
+    :func:`hydsize.units.parse_temperature`), or an int or float already in K.
+
+    Raises
+    ------
+    InputError
+        Naming ``key``, the value and what was expected.
+    """
     if value is None:
-        return
-    below = value <= low if low_open else value < low
-    if not math.isfinite(value) or below or value > high:
-        raise InputError("out of range", key=key, value=value,
-                         expected=f"{'above' if low_open else 'at least'} {low:g}{unit} and at "
-                                  f"most {high:g}{unit} (docs/cli.md)")
+        return None
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return quantity(value, "K", key)
+    if isinstance(value, bool):
+        raise InputError("not a temperature", key=key, value=value,
+                         expected='a temperature with its scale, e.g. "-40 degC", or a float '
+                                  "in K")
+    from hydsize.units import parse_temperature
+
+    return parse_temperature(quantity_text(value), key=key)
 
 
 def choice(kind: type[E], value: str, key: str, what: str) -> E:

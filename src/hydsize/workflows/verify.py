@@ -37,6 +37,9 @@ class VerifyOptions:
         (default :data:`hydsize.search.controller.SETTLING_MARGIN`, 20 %).
     output : Path, optional
         Write the best design (verified or nearest) with its ``[verification]`` table here.
+    strict : bool
+        A verdict of the best design's simulations whose limit is unknown counts as a
+        failure.
     """
 
     objective: str = "power"
@@ -45,6 +48,7 @@ class VerifyOptions:
     scheduler: str | None = None
     settling_margin: float | None = None
     output: Path | None = None
+    strict: bool = False
 
     def __post_init__(self) -> None:
         from hydsize.search.objective import check_objective
@@ -61,7 +65,7 @@ class VerifyOptions:
                     scenarios: Sequence[str | Path] = (), jobs: int | None = None,
                     scheduler: str | None = None,
                     settling_margin: QuantityLike | None = None,
-                    output: Path | None = None) -> VerifyOptions:
+                    output: Path | None = None, strict: bool = False) -> VerifyOptions:
         """Options from the values people write (``settling_margin="50 %"`` or 0.5)."""
         margin = None
         if settling_margin is not None:
@@ -72,7 +76,7 @@ class VerifyOptions:
                 assert m is not None
                 margin = m
         return cls(str(objective), tuple(str(s) for s in scenarios), jobs, scheduler, margin,
-                   output)
+                   output, strict)
 
 
 class VerifyInterrupted(KeyboardInterrupt):
@@ -95,9 +99,22 @@ class VerifyResult:
         return bool(self.search.verified)
 
     @property
+    def unknown(self) -> list[str]:
+        """``scenario.verdict`` of the verified best design's simulations whose limit is
+        unknown (none when no design verifies)."""
+        best = self.search.best
+        if best is None or not best.verified:
+            return []
+        return sorted({f"{sc}.{n}" for sc, r in best.results.items() for n in r.unknown})
+
+    @property
     def accepted(self) -> bool:
-        """The CLI's exit status 0: a design verifies."""
-        return self.passed
+        """The one verdict (:func:`hydsize.checks.verdict`): a design verifies, and under
+        ``strict`` none of its verdicts is unknown — what is shown, the JSON ``"passed"``
+        and the exit status 0."""
+        from hydsize.checks import verdict
+
+        return verdict(self.passed, self.unknown, self.options.strict)
 
     def to_json(self) -> dict[str, Any]:
         """What ``hydsize size --verify --json`` prints."""
@@ -112,7 +129,9 @@ class VerifyResult:
             "settings": sel.settings if sel else None,
             "overrides": [list(o) for o in self.catalog.overrides],
             "design_file": str(self.written) if self.written is not None else None,
-            "passed": self.passed,
+            "passed": self.accepted,
+            "unknown": self.unknown,
+            "strict": self.options.strict,
             "verification": self.search.to_json(),
         }
 
@@ -154,7 +173,8 @@ def verify(requirements: RequirementsFile, catalog: Catalog,
                                 extra_scenarios=extra, executor=executor,
                                 settling_margin=(SETTLING_MARGIN if options.settling_margin is None
                                                  else options.settling_margin),
-                                on_result=on_result, on_stage=on_stage)
+                                on_result=on_result, on_stage=on_stage,
+                                scenario_key="scenarios")
     except BatchInterrupted as exc:
         stopped = True
         stop_executor(executor)
