@@ -115,7 +115,7 @@ def test_tls_scheduler_from_dasks_configuration(tls_cluster,  # type: ignore[no-
 def test_tls_without_certificates_is_one_message(tls_cluster) -> None:  # type: ignore[no-untyped-def]
     cluster, _cert, _key = tls_cluster
     t0 = time.perf_counter()
-    with pytest.raises(InputError, match=r"--scheduler: .*tls://127\.0\.0\.1.*TLS"):
+    with pytest.raises(InputError, match=r"^scheduler: .*tls://127\.0\.0\.1.*TLS"):
         DaskExecutor.connect(cluster.scheduler_address, timeout=TIMEOUT)
     assert time.perf_counter() - t0 < TIMEOUT + CONNECT_GRACE + 1.0
 
@@ -156,7 +156,7 @@ def test_an_address_that_is_not_a_scheduler_fails_in_time(server: str) -> None:
     finally:
         srv.shutdown() if isinstance(srv, http.server.HTTPServer) else srv.close()
     msg = str(info.value)
-    assert msg.startswith("--scheduler: no Dask scheduler answered within 2 s"), msg
+    assert msg.startswith("scheduler: no Dask scheduler answered within 2 s"), msg
     assert address in msg and "not a web server" in msg
     assert elapsed < TIMEOUT + CONNECT_GRACE + 1.0
 

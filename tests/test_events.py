@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import tomllib
 
 import numpy as np
@@ -357,13 +358,16 @@ from hydsize.simulation.events import check_applicable, check_sequence  # noqa: 
 
 def test_pump_start_on_a_running_pump_is_refused() -> None:
     """The pump runs from t = 0; a pump-start would restart it from zero speed."""
-    with pytest.raises(InputError, match=r"--event: pump-start on a running pump \(it would "
+    with pytest.raises(InputError, match=r"^event: pump-start on a running pump \(it would "
                                          r"restart from zero speed\); got 'pump-start at 3 s'.*"
-                                         r"runs from t = 0.*--initial startup"):
-        check_sequence(parse_events(["pump-start at 3 s"]))
+                                         r"runs from t = 0.*`initial` startup"):
+        check_sequence(parse_events(["pump-start at 3 s"]))  # the library names its keys
     r = runner.invoke(app, ["simulate", "--example", "thesis-as-built", "--event",
                             "pump-start at 3 s"])
-    assert r.exit_code == 2 and "pump-start on a running pump" in r.stderr, r.output
+    assert r.exit_code == 2, r.output  # the command line shows its options there
+    assert re.search(r"--event: pump-start on a running pump \(it would restart from zero "
+                     r"speed\); got 'pump-start at 3 s'.*runs from t = 0.*--initial startup",
+                     " ".join(r.stderr.split())), r.stderr
     check_sequence(parse_events(["pump-stop at 1 s", "pump-start at 3 s", "pump-stop at 5 s",
                                  "pump-start at 7 s"]))  # a valid sequence
 
@@ -404,7 +408,7 @@ def test_a_scenario_file_names_the_contradicting_event(tmp_path) -> None:
 
 def test_wear_of_a_leakage_the_design_lacks_is_refused(params) -> None:
     no_pump_leak = params.replace(pump={"leakage_coefficient": 0.0})
-    with pytest.raises(InputError, match=r"--event: pump-wear on a pump without internal "
+    with pytest.raises(InputError, match=r"^event: pump-wear on a pump without internal "
                                          r"leakage.*simulation\.pump\.leakage_coefficient > 0"):
         check_applicable(parse_events(["pump-wear 2 at 1 s"]), no_pump_leak)
     tight = params.replace(servo_valve={"internal_leakage_coefficient": 0.0,

@@ -79,7 +79,7 @@ def test_any_spec_document_gives_a_spec_or_one_input_error(sweep: dict, vary: di
         spec = parse_spec(tomllib.loads(tomli_w.dumps(doc)), file="spec.toml")
         check_plan(spec)
     except InputError as exc:
-        assert str(exc).startswith(("spec.toml", "--vary")), str(exc)
+        assert str(exc).startswith(("spec.toml", "vary")), str(exc)
         return
     except (ValueError, TypeError) as exc:  # tomli_w refuses what TOML cannot hold
         assert "TOML" in type(exc).__name__ or not isinstance(exc, InputError)
@@ -109,7 +109,7 @@ def test_any_vary_option_gives_a_spec_or_one_input_error(key: str, rhs: str) -> 
     try:
         spec = merge_vary(SweepSpec(), [f"{key}={rhs}"])
     except InputError as exc:
-        assert "--vary" in str(exc), str(exc)
+        assert str(exc).startswith("vary"), str(exc)  # the library key (the CLI: --vary)
         return
     v = spec.vary[0]
     assert v.key == key

@@ -152,7 +152,7 @@ def test_a_choice_is_varied_by_its_names() -> None:
 @pytest.mark.parametrize("text", [f"{AREA_LAW}=x0.5..x2:2", f"{AREA_LAW}=seat..thesis:2",
                                   f"{AREA_LAW}=0+-20 %"])
 def test_a_choice_refuses_arithmetic(text: str) -> None:
-    with pytest.raises(InputError, match=r"--vary › vary\.\"simulation\.relief_valve\.area_law\": "
+    with pytest.raises(InputError, match=r"^vary › vary\.\"simulation\.relief_valve\.area_law\": "
                                          r"a choice is varied over its names") as info:
         merge_vary(SweepSpec(), [text])
     assert 'e.g. ["seat", "thesis"]' in str(info.value)
@@ -173,7 +173,7 @@ def test_a_factor_of_a_zero_design_value_is_refused() -> None:
     base = thesis_as_built_parameters()
     assert base.lines.suction_line_length == 0.0  # the thesis's model: no suction line loss
     s = merge_vary(SweepSpec(), ["simulation.lines.suction_line_length=x0.5..x2:3"])
-    with pytest.raises(InputError, match=r"--vary › vary\.\"simulation\.lines\.suction_line_"
+    with pytest.raises(InputError, match=r"^vary › vary\.\"simulation\.lines\.suction_line_"
                                          r"length\"\.factor: a factor of the design's value, "
                                          r"which is 0.*got 'x0\.5\.\.x2 of 0 m'"):
         plan_sweep(s, base, step_train(0.05), VerificationLimits(), "d.toml")
@@ -226,7 +226,7 @@ def test_a_scenario_longer_than_simulate_allows_needs_a_duration(tmp_path) -> No
 
 def test_en_dash_range_with_a_step_count_names_the_en_dash() -> None:
     for text in (f"{BETA}=1 GPa\u20131.6 GPa:4", f"{BETA}=1 GPa\u20131.6 GPa"):
-        with pytest.raises(InputError, match=r"--vary: the range separator is the character "
+        with pytest.raises(InputError, match=r"^vary: the range separator is the character "
                                              r"U\+2013 EN DASH.*expected LOW\.\.HIGH with two "
                                              r"dots, e\.g\. \"1 GPa\.\.1\.6 GPa\""):
             parse_vary_option(text)
