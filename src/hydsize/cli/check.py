@@ -68,7 +68,7 @@ def check_cmd(
     else:
         out = _stdout()
         render_check(result.report, out, strict_unknown=result.unknown if strict else (),
-                     passed=result.passed and not (strict and result.flipped))
+                     passed=result.passed and not result.flip_fails)
         render_unknown(result.unknown, strict, out)
         if result.recheck is not None:
             from hydsize.report.search import render_recheck  # imports the search (NumPy)

@@ -153,7 +153,7 @@ def simulate_cmd(
         console = _stdout()
         render_simulation(result.result, console, strict=strict,
                           also_failed="an assumption flips a verdict (the ledger below)"
-                          if strict and result.flipped else "")
+                          if result.flip_fails else "")
         if result.ledger is not None:
             from hydsize.report.assumptions import render_assumptions
 

@@ -63,6 +63,11 @@ class CheckResult:
         return self.ledger is not None and not self.ledger.robust
 
     @property
+    def flip_fails(self) -> bool:
+        """A flip of the ledger fails the result: under ``strict`` only."""
+        return self.options.strict and self.flipped
+
+    @property
     def unknown(self) -> list[str]:
         """``role.criterion`` whose data no catalogue gives."""
         from hydsize.requirements import ROLES
@@ -78,7 +83,7 @@ class CheckResult:
         from hydsize.checks import verdict
 
         strict = self.options.strict
-        return verdict(self.passed, self.unknown, strict) and not (strict and self.flipped)
+        return verdict(self.passed, self.unknown, strict) and not self.flip_fails
 
     def to_json(self) -> dict[str, Any]:
         """What ``hydsize check --json`` prints (``"passed"``: :attr:`accepted`)."""

@@ -265,12 +265,17 @@ class SimulateResult:
         return self.ledger is not None and not self.ledger.robust
 
     @property
+    def flip_fails(self) -> bool:
+        """A flip of the ledger fails the result: under ``strict`` only."""
+        return self.run.options.strict and self.flipped
+
+    @property
     def accepted(self) -> bool:
         """The one verdict (:func:`hydsize.checks.verdict`): passed, and under ``strict``
         nothing unknown and no flip of the ledger — what is shown, the JSON ``"passed"``
         and the exit status 0."""
         strict = self.run.options.strict
-        return self.result.verdict(strict) and not (strict and self.flipped)
+        return self.result.verdict(strict) and not self.flip_fails
 
     def to_json(self) -> dict[str, Any]:
         """What ``hydsize simulate --json`` prints (SI; ``"passed"`` is :attr:`accepted`)."""
