@@ -4,8 +4,8 @@
 corners, the scenarios of ``size --verify`` and the Python API all check a duration, a
 solver tolerance, a constant load or an altitude with the same :class:`Range` (docs/cli.md
 §3), so a value refused by one command is refused by its twin, for the same reason.  The
-caller says where the value came from (``file`` and ``key``: ``--duration``, or
-``spec.toml › sweep.duration``).
+caller says where the value came from (``file`` and ``key``: ``duration``, which the
+command line shows as ``--duration``, or ``spec.toml › sweep.duration``).
 """
 
 from __future__ import annotations

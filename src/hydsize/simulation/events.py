@@ -115,7 +115,8 @@ class Event:
     text : str
         The event as written.
     file, key : str | None
-        Where it was written (a scenario file and ``events[2]``, or ``--event``), for
+        Where it was written (a scenario file and ``events[2]``, or ``event``: the CLI's
+        ``--event``), for
         messages; None when made in code.
     """
 

@@ -528,7 +528,8 @@ def scenario_named(name: str, max_step: float, *, key: str = "scenario",
     (:data:`BUNDLED`), a scenario TOML file or a reference CSV file (docs/simulation.md §10).
 
     ``max_step`` [m] scales the profiles; ``file`` and ``key`` name where the name was
-    written in messages (``--scenario``, or a sweep spec's ``sweep.scenario``).
+    written in messages (``scenario``, the CLI's ``--scenario``, or a sweep spec's
+    ``sweep.scenario``).
 
     Raises
     ------
