@@ -67,7 +67,7 @@ def test_compiled_copy_equals_python(name: str, fn) -> None:  # type: ignore[no-
     returns the same floats (nan where Python gives nan): bit for bit, except that a power
     ``x ** c`` may round differently (LLVM's ``pow`` with a constant exponent against the C
     library's), by a few units in the last place — Churchill's friction factor in line.py
-    is the only kernel where it shows."""
+    and its derivatives are the only kernels where it shows."""
     params = inspect.signature(fn).parameters
     if not all(p.annotation in ("float", float) for p in params.values()):
         pytest.skip(f"{name} takes non-float arguments")
@@ -95,7 +95,8 @@ def test_compiled_copy_equals_python(name: str, fn) -> None:  # type: ignore[no-
 #: units in the last place allowed (series_flow iterates on Churchill's factor, so its stopping
 #: point moves with it).
 _POWERS = {"line.churchill_friction_factor": 4, "line.line_pressure_loss": 4,
-           "line.series_flow": 64}
+           "line.series_flow": 64, "line.churchill_friction_factor_slope": 16,
+           "line.line_pressure_loss_slope": 16, "line.series_flow_slope": 16}
 
 
 def _same(a: float, b: float, ulps: int = 0) -> bool:

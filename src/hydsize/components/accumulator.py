@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 from hydsize.components._kernel import kernel
 from hydsize.components._param import check_choice, check_range, param
-from hydsize.components.orifice import smoothstep
+from hydsize.components.orifice import smoothstep, smoothstep_slope
 
 #: ``oil_compressibility`` options.
 OIL_COMPRESSIBILITY_OPTIONS = ("off", "on")
@@ -173,6 +173,41 @@ def accumulator_flow(coefficient_flow: float, fluid_volume: float, empty_volume:
     if coefficient_flow < 0.0:
         return coefficient_flow * smoothstep(fluid_volume / empty_volume)
     return coefficient_flow
+
+
+@kernel
+def gas_pressure_slope(fluid_volume: float, gas_volume: float, gas_pressure_gauge: float,
+                       gamma: float, ambient: float) -> float:
+    """dp_g/dV_acc [Pa/m³] of :func:`gas_pressure`: γ (p_g + p_amb)/V_g (the isentrope's
+    stiffness, :func:`gas_stiffness`), 0 where V_g is held at its floor 1e-6 V_0."""
+    vg = gas_volume - fluid_volume
+    if vg < 1e-6 * gas_volume:
+        return 0.0
+    return gamma * (gas_pressure_gauge + ambient) / vg
+
+
+@kernel
+def gas_stiffness_slope(fluid_volume: float, gas_volume: float, gas_pressure_gauge: float,
+                        gamma: float, ambient: float) -> float:
+    """dk_g/dV_acc [Pa/m⁶] of :func:`gas_stiffness` k_g = γ (p_g + p_amb)/V_g along the
+    isentrope: γ (γ + 1) (p_g + p_amb)/V_g² (dp_g/dV_acc = k_g, dV_g/dV_acc = −1); 0 at the
+    floor of V_g."""
+    vg = gas_volume - fluid_volume
+    if vg < 1e-6 * gas_volume:
+        return 0.0
+    return gamma * (gamma + 1.0) * (gas_pressure_gauge + ambient) / (vg * vg)
+
+
+@kernel
+def accumulator_flow_partials(coefficient_flow: float, fluid_volume: float,
+                              empty_volume: float) -> tuple[float, float]:
+    """(∂q_acc/∂q_or [-], ∂q_acc/∂V_acc [1/s]) of :func:`accumulator_flow` for the orifice
+    flow q_or = K s(p_S − p_g): an inflow passes as it is, (1, 0); an outflow is scaled by
+    the empty ramp S(V/V_e), (S(V/V_e), q_or S'(V/V_e)/V_e)."""
+    if coefficient_flow < 0.0:
+        r = fluid_volume / empty_volume
+        return smoothstep(r), coefficient_flow * smoothstep_slope(r) / empty_volume
+    return 1.0, 0.0
 
 
 def fluid_volume_at(pressure: float, p: AccumulatorParameters, ambient: float) -> float:

@@ -55,3 +55,24 @@ def integral_rate(error: float, unsaturated: float, limit: float) -> float:
     if unsaturated < -limit and error < 0.0:
         return 0.0
     return error
+
+
+# --- partial derivatives (the solver's analytic Jacobian, simulation/jacobian.py) ---------
+
+@kernel
+def saturate_slope(value: float, limit: float) -> float:
+    """d/dvalue of :func:`saturate`: 1 inside ±limit, 0 where the limit holds."""
+    if value >= limit or value < -limit:
+        return 0.0
+    return 1.0
+
+
+@kernel
+def integral_rate_slope(error: float, unsaturated: float, limit: float) -> float:
+    """∂(d∫e/dt)/∂e [-] of :func:`integral_rate`: 1 while integrating, 0 while it is held
+    (saturated, the error pushing further; the held branch reads neither e nor ∫e)."""
+    if unsaturated > limit and error > 0.0:
+        return 0.0
+    if unsaturated < -limit and error < 0.0:
+        return 0.0
+    return 1.0

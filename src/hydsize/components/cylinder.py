@@ -163,6 +163,28 @@ def piston_acceleration(p_a: float, p_b: float, area_a: float, area_b: float,
             + stop_force) / mass  # Eq. (3.5)
 
 
+@kernel
+def friction_slope(velocity: float, model: float, viscous_coefficient: float,
+                   blend_velocity: float) -> float:
+    """dF_fr/dv [N·s/m] of :func:`friction_force`.
+
+    Viscous: f_v.  Polynomial (Table 3.1, blended): d/dv [w F⁺ + (1 − w) F⁻] =
+    w' (F⁺ − F⁻) + w F⁺' + (1 − w) F⁻', with w' = (1 − tanh²(v/v_s)) / (2 v_s),
+    F⁺' = 3·6.511e4 v² + 2·1.298e3 v + 1.047e3 and F⁻' = −2·7.6699e4 v − 3.049e3.
+    """
+    if model != 1.0:
+        return viscous_coefficient
+    v = velocity
+    f_adv = ((6.511e4 * v + 1.298e3) * v + 1.047e3) * v + 1.498e3
+    f_ret = (-7.6699e4 * v - 3.049e3) * v - 1.542e3
+    d_adv = (3.0 * 6.511e4 * v + 2.0 * 1.298e3) * v + 1.047e3
+    d_ret = -2.0 * 7.6699e4 * v - 3.049e3
+    th = math.tanh(v / blend_velocity)
+    w = 0.5 * (1.0 + th)
+    dw = 0.5 * (1.0 - th * th) / blend_velocity
+    return dw * (f_adv - f_ret) + w * d_adv + (1.0 - w) * d_ret
+
+
 def chamber_pressures_at_rest(supply_pressure: float, return_pressure: float,
                               load_force: float, area_a: float,
                               area_b: float) -> tuple[float, float]:

@@ -23,7 +23,7 @@ from __future__ import annotations
 import math
 
 from hydsize.components._kernel import kernel
-from hydsize.components.orifice import regularised_sqrt
+from hydsize.components.orifice import regularised_sqrt, regularised_sqrt_slope
 
 #: Below this Reynolds number the Hagen–Poiseuille law replaces Churchill's expression.
 LAMINAR_LIMIT = 1.0
@@ -106,3 +106,79 @@ def series_flow(orifice_coefficient: float, pressure_difference: float,
         if abs(fq) <= 1e-12 * q:
             break
     return q if pressure_difference >= 0.0 else -q
+
+
+# --- partial derivatives (the solver's analytic Jacobian, simulation/jacobian.py) ---------
+
+@kernel
+def churchill_friction_factor_slope(reynolds: float, relative_roughness: float) -> float:
+    """df/dRe [-] of :func:`churchill_friction_factor` (Churchill 1977, Eq. 20).
+
+    With f = 8 g^(1/12), g = (8/Re)¹² + (A + B)^(−3/2), A = L¹⁶, L = −2.457 ln X,
+    X = (7/Re)^0.9 + 0.27 ε/D, B = (37530/Re)¹⁶:
+
+        df/dRe = f g' / (12 g),   g' = −12 (8/Re)¹²/Re − 3/2 (A + B)^(−5/2) (A' + B'),
+        A' = 16 A L'/L,   L' = −2.457 X'/X,   X' = −0.9 (7/Re)^0.9/Re,   B' = −16 B/Re.
+    """
+    x7 = (7.0 / reynolds) ** 0.9
+    x = x7 + 0.27 * relative_roughness
+    lg = -2.457 * math.log(x)
+    a = lg ** 16
+    b = (37530.0 / reynolds) ** 16
+    lam = (8.0 / reynolds) ** 12
+    ab = a + b
+    g = lam + ab ** -1.5
+    f = 8.0 * g ** (1.0 / 12.0)
+    dx = -0.9 * x7 / reynolds
+    dl = -2.457 * dx / x
+    da = 16.0 * a * dl / lg
+    db = -16.0 * b / reynolds
+    dg = -12.0 * lam / reynolds - 1.5 * ab ** -2.5 * (da + db)
+    return f * dg / (12.0 * g)
+
+
+@kernel
+def line_pressure_loss_slope(flow: float, length: float, bore: float,
+                             kinematic_viscosity: float, density: float,
+                             roughness: float) -> float:
+    """dΔp_line/dq [Pa·s/m³] of :func:`line_pressure_loss` (even in the flow).
+
+    Laminar (Re < 1): 32 ρ ν L/(D² a), a = π D²/4.  Otherwise, with v = |q|/a,
+    d/dq [f (L/D) ρ v²/2] = (L/D) (ρ/2) (f'(Re) (D/ν) v² + 2 f v)/a, f' of
+    :func:`churchill_friction_factor_slope`.
+    """
+    area = 0.25 * math.pi * bore * bore
+    v = abs(flow) / area
+    re = v * bore / kinematic_viscosity
+    if re < LAMINAR_LIMIT:
+        return 32.0 * density * kinematic_viscosity * length / (bore * bore * area)
+    rr = roughness / bore
+    f = churchill_friction_factor(re, rr)
+    df = churchill_friction_factor_slope(re, rr)
+    return ((length / bore) * 0.5 * density
+            * (df * (bore / kinematic_viscosity) * v * v + 2.0 * f * v) / area)
+
+
+@kernel
+def series_flow_slope(orifice_coefficient: float, pressure_difference: float, flow: float,
+                      transition_pressure: float, length: float, bore: float,
+                      kinematic_viscosity: float, density: float, roughness: float) -> float:
+    """dq/dΔp [m³/(s·Pa)] of :func:`series_flow` at its solution ``flow`` q.
+
+    Implicit differentiation of q = c s(Δp − Δp_line(q)) (both odd, so the slope is even):
+
+        dq/dΔp = c s'(a) / (1 + c s'(a) Δp_line'(|q|)),   a = |Δp| − Δp_line(|q|),
+
+    with s' of :func:`hydsize.components.orifice.regularised_sqrt_slope` and Δp_line' of
+    :func:`line_pressure_loss_slope`; c s'(Δp) without a line (L = 0).
+    """
+    if orifice_coefficient == 0.0:
+        return 0.0
+    dp = abs(pressure_difference)
+    if length == 0.0:
+        return orifice_coefficient * regularised_sqrt_slope(dp, transition_pressure)
+    aq = abs(flow)
+    a = dp - line_pressure_loss(aq, length, bore, kinematic_viscosity, density, roughness)
+    cs = orifice_coefficient * regularised_sqrt_slope(a, transition_pressure)
+    return cs / (1.0 + cs * line_pressure_loss_slope(aq, length, bore, kinematic_viscosity,
+                                                     density, roughness))

@@ -72,3 +72,49 @@ def contact_force(penetration: float, velocity_into: float, stiffness: float,
         ramp = 1.0
     f = stiffness * penetration + damping * velocity_into * ramp
     return f if f > 0.0 else 0.0
+
+
+# --- partial derivatives (the solver's analytic Jacobian, simulation/jacobian.py) ---------
+
+@kernel
+def regularised_sqrt_slope(pressure_drop: float, transition_pressure: float) -> float:
+    """ds/dΔp [1/√Pa] of :func:`regularised_sqrt`.
+
+    Differentiating s = Δp (Δp² + p_tr²)^(−1/4):
+
+        s'(Δp) = (Δp²/2 + p_tr²) / (Δp² + p_tr²)^(5/4),
+
+    1/√p_tr at Δp = 0 (the laminar slope), → 1/(2√|Δp|) far from it (the √ law's).
+    """
+    a = pressure_drop * pressure_drop + transition_pressure * transition_pressure
+    return ((0.5 * pressure_drop * pressure_drop + transition_pressure * transition_pressure)
+            / (a * math.sqrt(math.sqrt(a))))
+
+
+@kernel
+def smoothstep_slope(s: float) -> float:
+    """d/ds of :func:`smoothstep`: 6 s (1 − s) on (0, 1), 0 outside [1/unit of s]."""
+    if s <= 0.0 or s >= 1.0:
+        return 0.0
+    return 6.0 * s * (1.0 - s)
+
+
+@kernel
+def contact_force_partials(penetration: float, velocity_into: float, stiffness: float,
+                           damping: float, smoothing_depth: float) -> tuple[float, float]:
+    """(∂F/∂δ [N/m], ∂F/∂v [N·s/m]) of :func:`contact_force` F = k δ + c v min(δ/δ_s, 1).
+
+    In contact (δ > 0, F > 0): ∂F/∂δ = k + c v/δ_s while δ < δ_s (the damping fading in),
+    k beyond; ∂F/∂v = c min(δ/δ_s, 1).  Out of contact, or where the force would pull
+    (clipped at 0): both 0.
+    """
+    if penetration <= 0.0:
+        return 0.0, 0.0
+    ramp = penetration / smoothing_depth
+    if ramp >= 1.0:
+        if stiffness * penetration + damping * velocity_into <= 0.0:
+            return 0.0, 0.0
+        return stiffness, damping
+    if stiffness * penetration + damping * velocity_into * ramp <= 0.0:
+        return 0.0, 0.0
+    return stiffness + damping * velocity_into / smoothing_depth, damping * ramp

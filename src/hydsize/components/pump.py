@@ -29,7 +29,7 @@ from dataclasses import dataclass
 
 from hydsize.components._kernel import kernel
 from hydsize.components._param import check_choice, check_range, param
-from hydsize.components.orifice import smoothstep
+from hydsize.components.orifice import smoothstep, smoothstep_slope
 
 #: ``control`` options.
 CONTROL_OPTIONS = ("fixed", "pressure-compensated")
@@ -165,3 +165,10 @@ def compensator_target(delivery_pressure: float, setting: float, band: float) ->
 def swash_rate(fraction: float, target: float, time_constant: float) -> float:
     """dε/dt [1/s] of the swash plate, first order towards ``target`` (docs/simulation.md)."""
     return (target - fraction) / time_constant
+
+
+@kernel
+def compensator_target_slope(delivery_pressure: float, setting: float, band: float) -> float:
+    """dε_ss/dp_out [1/Pa] of :func:`compensator_target`: −smoothstep'((p − p_c)/Δp_c)/Δp_c,
+    i.e. −6 s (1 − s)/Δp_c inside the band (s the fraction of the band), 0 outside."""
+    return -smoothstep_slope((delivery_pressure - setting) / band) / band

@@ -220,6 +220,76 @@ def poppet_acceleration(p_rv: float, p_t: float, back_pressure: float, opening: 
     return f / mass  # Eq. (3.26)
 
 
+# --- partial derivatives (the solver's analytic Jacobian, simulation/jacobian.py) ---------
+
+@kernel
+def _clamped_opening_slope(opening: float, seat_diameter: float, cone_angle: float) -> float:
+    """d/dx of :func:`_clamped_opening`: 1 on [0, x*), 0 where it is held (the forward
+    difference's side at both ends)."""
+    if opening < 0.0 or opening >= seat_diameter / math.sin(cone_angle):
+        return 0.0
+    return 1.0
+
+
+@kernel
+def poppet_area_slope(opening: float, seat_diameter: float, cone_angle: float,
+                      area_law: float) -> float:
+    """dA_p/dx [m] of :func:`poppet_area`: 0 for the seat area; from (3.27),
+    −π (d − 2 x sin(α/2) cos(α/2)) sin(α/2) cos(α/2) while the opening is not clamped."""
+    if area_law == AREA_SEAT:
+        return 0.0
+    c = _clamped_opening_slope(opening, seat_diameter, cone_angle)
+    if c == 0.0:
+        return 0.0
+    x = _clamped_opening(opening, seat_diameter, cone_angle)
+    half = 0.5 * cone_angle
+    sc = math.sin(half) * math.cos(half)
+    return -math.pi * (seat_diameter - 2.0 * x * sc) * sc
+
+
+@kernel
+def throttle_area_slope(opening: float, seat_diameter: float, cone_angle: float) -> float:
+    """dA_t/dx [m] of :func:`throttle_area` (3.29): π sin(α/2) (d − 2 x sin(α/2) cos(α/2))
+    on [0, x*), 0 seated or beyond x* (where it is 0 anyway: the maximum of (3.29))."""
+    c = _clamped_opening_slope(opening, seat_diameter, cone_angle)
+    if c == 0.0:
+        return 0.0
+    x = _clamped_opening(opening, seat_diameter, cone_angle)
+    half = 0.5 * cone_angle
+    return math.pi * math.sin(half) * (seat_diameter - 2.0 * x * math.sin(half) * math.cos(half))
+
+
+@kernel
+def jet_force_factor_slope(opening: float, seat_diameter: float, cone_angle: float,
+                           discharge_coefficient: float) -> float:
+    """d/dx [m] of :func:`jet_force_factor`: 2 c_d A_t'(x) cos(α/2)."""
+    return (2.0 * discharge_coefficient * throttle_area_slope(opening, seat_diameter, cone_angle)
+            * math.cos(0.5 * cone_angle))
+
+
+@kernel
+def poppet_acceleration_partials(p_rv: float, p_t: float, back_pressure: float, opening: float,
+                                 seat_diameter: float, cone_angle: float, area_law: float,
+                                 jet_factor: float, jet_factor_slope: float, stiffness: float,
+                                 damping: float, mass: float
+                                 ) -> tuple[float, float, float, float, float]:
+    """Partial derivatives of :func:`poppet_acceleration` (3.26), M ẍ = (p_rv − p_b) A_p(x)
+    − j(x) (p_rv − p_T) − k (x + x_0) − B ẋ + F_seat.
+
+    Returns (∂/∂p_rv, ∂/∂p_T, ∂/∂p_b, ∂/∂x, ∂/∂ẋ) [1/(kg·…)]: (A_p − j)/M, j/M (the jet's
+    drop; the back pressure p_b is a separate argument), −A_p/M,
+    ((p_rv − p_b) A_p'(x) − j'(x) (p_rv − p_T) − k)/M and −B/M, without the seat force, whose
+    partials come from :func:`hydsize.components.orifice.contact_force_partials` (÷ M).
+    ``jet_factor`` j and ``jet_factor_slope`` j' from :func:`jet_force_factor` and
+    :func:`jet_force_factor_slope`.
+    """
+    a_p = poppet_area(opening, seat_diameter, cone_angle, area_law)
+    d_a = poppet_area_slope(opening, seat_diameter, cone_angle, area_law)
+    inv = 1.0 / mass
+    d_x = ((p_rv - back_pressure) * d_a - jet_factor_slope * (p_rv - p_t) - stiffness) * inv
+    return (a_p - jet_factor) * inv, jet_factor * inv, -a_p * inv, d_x, -damping * inv
+
+
 # --- static characteristic (closed form) -------------------------------------------------
 
 def jet_discharge_coefficient(rv: ReliefValveParameters, discharge_coefficient: float) -> float:

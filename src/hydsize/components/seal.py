@@ -210,3 +210,77 @@ def contact_damping(stiffness: float, mass: float) -> float:
     """σ_1 = 2 ζ √(σ_0 M) [N·s/m], ζ = :data:`BRISTLE_DAMPING_RATIO`, for the moving mass
     ``mass`` M [kg] on the contact stiffness σ_0 [N/m] (4)."""
     return 2.0 * BRISTLE_DAMPING_RATIO * math.sqrt(stiffness * mass)
+
+
+# --- partial derivatives (the solver's analytic Jacobian, simulation/jacobian.py) ---------
+
+@kernel
+def coulomb_force_slope(pressure: float, pressure_coefficient: float) -> float:
+    """dF_C/dp [N/Pa] of :func:`coulomb_force`: f sign(p), +f at p = 0 (the forward side)."""
+    return pressure_coefficient if pressure >= 0.0 else -pressure_coefficient
+
+
+@kernel
+def stribeck_level_partials(velocity: float, coulomb: float, breakaway: float,
+                            stribeck_velocity: float) -> tuple[float, float, float]:
+    """(∂g/∂v [N·s/m], ∂g/∂F_C [-], ∂g/∂F_S [-]) of :func:`stribeck_level` (2).
+
+    With e = exp(−(v/v_S)²): ∂g/∂v = −2 (F_S − F_C) e v/v_S², ∂g/∂F_C = 1 − e,
+    ∂g/∂F_S = e (for F_S = F_C these give ∂g/∂v = 0 and, with F_S = r F_C, r = 1, a total
+    ∂g/∂F_C of 1, as the law's shortcut g = F_C).
+    """
+    r = velocity / stribeck_velocity
+    e = math.exp(-r * r)
+    return -2.0 * (breakaway - coulomb) * e * r / stribeck_velocity, 1.0 - e, e
+
+
+@kernel
+def deflection_rate_partials(velocity: float, deflection: float, level: float,
+                             stiffness: float, presliding: float
+                             ) -> tuple[float, float, float]:
+    """(∂ż/∂v [-], ∂ż/∂z [1/s], ∂ż/∂g [m/(s·N)]) of :func:`deflection_rate` (3).
+
+    Elastic (ż = v): (1, 0, 0).  Otherwise, with z_ss = g/σ_0, ρ = |z|/z_ss and
+    H(ρ) = α(ρ) ρ, so that ż = v (1 − H(ρ)):
+
+        ∂ż/∂v = 1 − H,   ∂ż/∂z = −v H'(ρ) sign(z)/z_ss,   ∂ż/∂g = v H'(ρ) ρ/(z_ss σ_0),
+
+    H' = α + ρ α', α' = (π/2) cos(π (ρ − (1 + E)/2)/(1 − E))/(1 − E) in the blend
+    (E = :data:`ELASTIC_FRACTION`, Dupont et al. 2002 eq. 12) and α = 1, α' = 0 in gross
+    sliding.  ∂ż/∂g = 0 when σ_0 = 0 (z_ss = δ does not depend on g).  At the law's kinks
+    (v z = 0, |z| = z_ba, |z| = z_ss) the side taken is the one the code's branches give
+    at the point itself.
+    """
+    z_ss = level / stiffness if stiffness > 0.0 else presliding
+    if z_ss <= 0.0:
+        return 1.0, 0.0, 0.0
+    if velocity * deflection <= 0.0:
+        return 1.0, 0.0, 0.0
+    az = abs(deflection)
+    if az <= ELASTIC_FRACTION * z_ss:
+        return 1.0, 0.0, 0.0
+    rho = az / z_ss
+    if az >= z_ss:
+        alpha = 1.0
+        d_alpha = 0.0
+    else:
+        width = 1.0 - ELASTIC_FRACTION
+        phase = math.pi * (rho - 0.5 * (1.0 + ELASTIC_FRACTION)) / width
+        alpha = 0.5 * math.sin(phase) + 0.5
+        d_alpha = 0.5 * math.pi * math.cos(phase) / width
+    d_h = alpha + rho * d_alpha
+    sign = 1.0 if deflection > 0.0 else -1.0
+    d_g = velocity * d_h * rho / (z_ss * stiffness) if stiffness > 0.0 else 0.0
+    return 1.0 - alpha * rho, -velocity * d_h * sign / z_ss, d_g
+
+
+@kernel
+def friction_force_partials(deflection: float, rate: float, velocity: float, stiffness: float,
+                            damping: float, viscous: float, stribeck_velocity: float
+                            ) -> tuple[float, float, float]:
+    """(∂F/∂z [N/m], ∂F/∂ż [N·s/m], ∂F/∂v [N·s/m]) of :func:`friction_force` (4) at fixed ż:
+    σ_0, σ_1 e and σ_2 − 2 σ_1 e ż v/v_S², e = exp(−(v/v_S)²).  ``deflection`` is unused
+    (F is linear in z); it keeps the law's argument list."""
+    r = velocity / stribeck_velocity
+    e = math.exp(-r * r)
+    return stiffness, damping * e, viscous - 2.0 * damping * e * rate * r / stribeck_velocity

@@ -40,7 +40,7 @@ from typing import NamedTuple
 
 from hydsize.components._kernel import kernel
 from hydsize.components._param import check_choice, check_range, param
-from hydsize.components.orifice import regularised_sqrt
+from hydsize.components.orifice import regularised_sqrt, regularised_sqrt_slope
 from hydsize.fluid import laminar_viscosity_factor
 
 #: Moog's servo-valve rating drop [Pa]: 1000 psi total valve drop (1 psi = 6894.757293168 Pa,
@@ -267,3 +267,49 @@ def edge_flows_split(u: float, p_s: float, p_t: float, p_a: float, p_b: float,
 def pilot_leakage(p_s: float, p_t: float, k_pilot: float, p_tr: float) -> float:
     """Pilot leakage S→T q_pilot = K_vin,pilot s(p_S − p_T) [m³/s] (3.10)."""
     return k_pilot * regularised_sqrt(p_s - p_t, p_tr)  # Eq. (3.10)
+
+
+# --- partial derivatives (the solver's analytic Jacobian, simulation/jacobian.py) ---------
+
+@kernel
+def opening_slope(spool_signal: float, nominal_signal: float) -> float:
+    """du/dU_c [1/V] of :func:`opening`: 1/U_nom inside the clip, 0 where it holds u at ±1
+    (the forward difference's side at the clip's edges)."""
+    u = spool_signal / nominal_signal
+    if u >= 1.0 or u < -1.0:
+        return 0.0
+    return 1.0 / nominal_signal
+
+
+@kernel
+def edge_flows_split_partials(u: float, p_s: float, p_t: float, p_a: float, p_b: float,
+                              k_edge_a: float, k_edge_b: float, k_leak_a: float,
+                              k_leak_b: float, k_lam_a: float, k_lam_b: float,
+                              p_tr: float) -> tuple[float, float, float, float,
+                                                    float, float, float, float]:
+    """Partial derivatives of :func:`edge_flows_split`'s four edge flows.
+
+    Returns (g_PA, g_AT, g_PB, g_BT, h_PA, h_AT, h_PB, h_BT): for each edge of flow
+    q = (K_edge u± + K_vin) s(Δp) + K_lam Δp, its conductance g = ∂q/∂Δp [m³/(s·Pa)] and its
+    opening gain h = ∂q/∂u [m³/s]:
+
+        g = (K_edge u± + K_vin) s'(Δp) + K_lam,    h = ± K_edge s(Δp) (0 on the closed side)
+
+    with u⁺ = max(u, 0) (∂u⁺/∂u = 1 for u ≥ 0), u⁻ = max(−u, 0) (∂u⁻/∂u = −1 for u < 0) and
+    s' of :func:`hydsize.components.orifice.regularised_sqrt_slope`.  Each Δp is the edge's
+    own drop (P→A: p_S − p_A, A→T: p_A − p_T, P→B: p_S − p_B, B→T: p_B − p_T).
+    """
+    up = u if u > 0.0 else 0.0
+    um = -u if u < 0.0 else 0.0
+    dup = 1.0 if u >= 0.0 else 0.0
+    dum = -1.0 if u < 0.0 else 0.0
+    d_pa, d_at, d_pb, d_bt = p_s - p_a, p_a - p_t, p_s - p_b, p_b - p_t
+    g_pa = (k_edge_a * up + k_leak_a) * regularised_sqrt_slope(d_pa, p_tr) + k_lam_a
+    g_at = (k_edge_a * um + k_leak_a) * regularised_sqrt_slope(d_at, p_tr) + k_lam_a
+    g_pb = (k_edge_b * um + k_leak_b) * regularised_sqrt_slope(d_pb, p_tr) + k_lam_b
+    g_bt = (k_edge_b * up + k_leak_b) * regularised_sqrt_slope(d_bt, p_tr) + k_lam_b
+    h_pa = k_edge_a * dup * regularised_sqrt(d_pa, p_tr) if dup != 0.0 else 0.0
+    h_at = k_edge_a * dum * regularised_sqrt(d_at, p_tr) if dum != 0.0 else 0.0
+    h_pb = k_edge_b * dum * regularised_sqrt(d_pb, p_tr) if dum != 0.0 else 0.0
+    h_bt = k_edge_b * dup * regularised_sqrt(d_bt, p_tr) if dup != 0.0 else 0.0
+    return g_pa, g_at, g_pb, g_bt, h_pa, h_at, h_pb, h_bt
