@@ -72,12 +72,13 @@ def main() -> None:
           f"load average {os.getloadavg()[0]:.1f}; compiled model: {runtime.mode()} from "
           f"{runtime.origin()}; CPU times: minimum of {repeat}")
     print(f"{'case':24s} {'steps':>7s} {'rejected':>8s} {'nfev':>8s} {'njev':>6s} "
-          f"{'LU':>6s} {'nfev/step':>9s} {'solver CPU':>10s} {'simulate CPU':>12s}")
+          f"{'LU':>6s} {'dense':>5s} {'nfev/step':>9s} {'solver CPU':>10s} {'simulate CPU':>12s}")
     for name, (p, sc, init) in cases().items():
         if only is not None and name != only:
             continue
         s, cpu, total = measure(p, sc, init, repeat)
         print(f"{name:24s} {s.nsteps:7d} {s.nrejected:8d} {s.nfev:8d} {s.njev:6d} {s.nlu:6d} "
+              f"{s.nlu_dense:5d} "
               f"{s.nfev / s.nsteps:9.1f} {1e3 * cpu:8.1f} ms {1e3 * total:10.1f} ms")
 
 

@@ -8,14 +8,15 @@ quotient of the same numbers, bit for bit, outside the bookkeeping row dV_comp/d
 its terms' differences and so agrees to rounding); (3) the groups are valid (no derivative
 reads two states of one group) and fewer evaluations than states.
 
-Evidence for the analytic one (``jacobian_analytic``): (4) it writes
+Evidence for the analytic one (``jacobian_analytic``, the solver's default): (4) it writes
 nothing outside the declared structure; (5) along the same trajectories it equals a
 Richardson-extrapolated central difference, O(h⁴), to 1e-7 of each row (in the states'
 nominal scales), and the solver's forward difference to its O(√ε) accuracy, 1e-4; (6) so it
 does at points placed inside every regularised or clipped region of the laws (orifice
 laminar range, spool clip, end stops, seat contact, empty and full accumulator, seal stick and
 its blend, controller saturation, compensator band, suction line laminar and turbulent,
-events, every model option).  Where a law has a kink at
+events, every model option); (7) the solver with either Jacobian gives every verdict metric
+within the convergence study's tolerance (docs/simulation.md §5).  Where a law has a kink at
 the point itself (a contact starting, the spool at u = 0) the analytic derivative is the
 forward side's; an entry whose difference stencil straddles a kink is not compared (counted:
 under 0.5 % of the entries).
@@ -29,6 +30,7 @@ import numpy as np
 import pytest
 
 from hydsize.simulation import (
+    VerificationLimits,
     aileron,
     model,
     run,
@@ -294,10 +296,10 @@ def _compare(label, t, tseg, y, q, arr, tol=ANALYTIC_RTOL):
 
 
 def test_analytic_writes_only_the_declared_structure(points):
+    from hydsize.simulation.linalg import MATRIX_PATTERN
+
     declared = jac.PATTERN.copy()
-    # the bookkeeping row: every node's row and the volumes' states
-    declared[S.V_COMP, :] = jac.TERM_READS.any(axis=1)
-    declared[S.V_COMP, [S.X_C, S.X_R, S.V_ACC]] = True
+    declared[S.V_COMP, :] = MATRIX_PATTERN[S.V_COMP, :]  # the bookkeeping row: every node's
     found = set()
     for label, t, tseg, y, q, arr in points:
         a = _analytic(t, tseg, y, q, arr)
@@ -430,3 +432,59 @@ def test_analytic_inside_each_regularised_region(name):
     bad, skipped, _ = _compare(name, t, t, y, q, arr)
     assert not bad, bad[:10]
     assert skipped == 0, (name, skipped)
+
+
+_SOLVER_CASES = ("step-equilibrium", "step-startup", "aileron", "cold-start-line",
+                 "compensated-pump", "pump-failure", "filter-clogging", "worn-valve")
+
+
+@pytest.mark.parametrize("case", _SOLVER_CASES)
+def test_solver_with_either_jacobian_gives_the_same_verdict_metrics(case):
+    """The analytic Jacobian only changes how the solver converges, not what it converges to:
+    every verdict metric within the convergence study's 0.05 % (docs/simulation.md §5)."""
+    from test_simulation_physics import FAILURE_METRICS, VERDICT_METRICS, _convergence_cases
+
+    p, sc, init = _convergence_cases()[case]
+    lim = VerificationLimits.thesis()
+    a = simulate(p, sc, initial=init, limits=lim)
+    f = simulate(p, sc, initial=init, limits=lim, jacobian="finite-difference")
+    assert "analytic" in a.solver.method and "finite-difference" in f.solver.method
+    assert a.solver.nfev < 0.4 * f.solver.nfev  # 3–4 evaluations a step instead of 13–14
+    for key in VERDICT_METRICS + FAILURE_METRICS:
+        x, ref = a.metrics[key].value, f.metrics[key].value
+        if ref is None or not math.isfinite(ref):
+            assert x is None or not math.isfinite(x), key
+        elif key == "accumulator_volume_min":
+            assert x == pytest.approx(ref, rel=5e-3, abs=1e-9), key
+        else:
+            assert x == pytest.approx(ref, rel=5e-4), key
+
+
+def test_time_derivative_is_skipped_only_where_f_does_not_read_t(points):
+    """Where ``depends_on_time`` says f does not change with t over the solver's difference
+    step (it then takes ∂f/∂t = 0 and saves an evaluation), f at t + dt is f at t bit for
+    bit; and it does say so along most of a step train and of the failure scenarios with
+    step events, but not through the pump's start-up ramp, its ripple, a linear reference
+    (the aileron profile) or a growing event."""
+    ev = compiled(model.evaluate)
+    dep = jit(model.depends_on_time)
+    n = S.N_STATES
+    f0, f1, sig = np.empty(n), np.empty(n), np.empty(S.N_WORK)
+    skipped: dict[str, int] = {}
+    kept: dict[str, int] = {}
+    for label, t, tseg, y, q, arr in points:
+        dt = jac.SQRT_EPS * max(abs(t), 1e-3)
+        if dep(t, dt, tseg, q, arr.kind, arr.lt):
+            kept[label] = kept.get(label, 0) + 1
+            continue
+        skipped[label] = skipped.get(label, 0) + 1
+        ev(t, tseg, y, q, arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, f0, sig)
+        ev(t + dt, tseg, y, q, arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, f1, sig)
+        assert np.array_equal(f0, f1), (label, t)
+    assert skipped.get("step", 0) > 0.5 * (skipped.get("step", 0) + kept.get("step", 0))
+    assert skipped.get("pump-failure", 0) > 0.5 * (skipped.get("pump-failure", 0)
+                                                 + kept.get("pump-failure", 0))
+    assert "compensated+options" not in skipped  # the ripple reads t everywhere
+    assert "aileron" not in skipped  # linear between its samples
+    assert kept.get("step", 0) > 0  # the start-up ramp
+    assert kept.get("filter-clogging", 0) > 0  # a restriction growing from … to …

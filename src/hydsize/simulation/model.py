@@ -423,6 +423,36 @@ def last_move(t: float, t_seg: float, rt: np.ndarray, rx: np.ndarray, kind: int)
     return 1.0
 
 
+@kernel
+def depends_on_time(t: float, dt: float, t_seg: float, q: np.ndarray, kind: int,
+                    lt: np.ndarray) -> bool:
+    """Whether :func:`evaluate` at (t, y) may change over [t, t + dt] through ``t`` itself.
+
+    Only the inputs read at ``t`` do (a piecewise-constant reference and step events are
+    read at the step's start ``t_seg``): a linear reference or load column, the pump's
+    start-up ramp before it ends, the pump ripple, an event growing ``from … to …`` over
+    [t, t + dt], and a ``pump-start``'s speed ramp.  Where none does, ∂f/∂t = 0 exactly
+    and the solver skips its difference quotient (simulation/solver.py).
+    """
+    if kind != PIECEWISE_CONSTANT or lt.shape[0] > 0:
+        return True
+    ramp = q[K_PUMP_RAMP]
+    if ramp > 0.0 and t < ramp:
+        return True
+    if q[K_PUMP_RIPPLE] != 0.0:
+        return True
+    if q.shape[0] > K_EVENTS:
+        for i in range(int(q[K_EVENTS])):
+            j = K_EVENTS + 1 + ev.EV_COLS * i
+            code, t0, t1, v = q[j], q[j + 1], q[j + 2], q[j + 3]
+            if t1 > t0:
+                if t + dt > t0 and t < t1:
+                    return True
+            elif code == ev.PUMP_START and t_seg >= t0 and v > 0.0 and t - t0 < v:
+                return True
+    return False
+
+
 @kernel(entry="void(f8, f8, f8[::1], f8[::1], f8[::1], f8[::1], i8, f8[::1], f8[::1], "
               "f8[::1], f8[::1])")
 def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarray,

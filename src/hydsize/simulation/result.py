@@ -97,11 +97,15 @@ class SolverInfo:
     #: [s] processor time of the integration (this process, without compile_time): steadier
     #: than ``wall_time`` on a shared machine (bench/bench_solver.py)
     cpu_time: float = 0.0
+    #: factorisations that fell back from the sparse LU to the dense, pivoted one (a
+    #: diagonal pivot lost its digits; simulation/linalg.py), of ``nlu``
+    nlu_dense: int = 0
 
     def to_json(self) -> dict[str, Any]:
         return {"method": self.method, "rtol": self.rtol, "atol": self.atol,
                 "max_step": self.max_step, "nfev": self.nfev, "njev": self.njev,
-                "nlu": self.nlu, "nsteps": self.nsteps, "nrejected": self.nrejected,
+                "nlu": self.nlu, "nlu_dense": self.nlu_dense, "nsteps": self.nsteps,
+                "nrejected": self.nrejected,
                 "wall_time": self.wall_time, "cpu_time": self.cpu_time,
                 "compile_time": self.compile_time,
                 "success": self.success, "message": self.message}

@@ -22,7 +22,10 @@ from hydsize.simulation.result import SimulationResult, SolverInfo, Verification
 from hydsize.simulation.runtime import compile_seconds, compiled
 from hydsize.simulation.scenarios import STEP, Scenario
 from hydsize.simulation.solver import (
+    JACOBIAN_ANALYTIC,
+    JACOBIAN_FD,
     METHOD,
+    METHOD_FD,
     STATUS_ABSURD,
     STATUS_BUFFER_FULL,
     STATUS_DONE,
@@ -243,7 +246,9 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
              limits: VerificationLimits | None = None,
              progress: Callable[[float], None] | None = None,
              max_step: float = DEFAULT_MAX_STEP,
-             max_steps: int = DEFAULT_MAX_STEPS) -> SimulationResult:
+             max_steps: int = DEFAULT_MAX_STEPS,
+             jacobian: Literal["analytic", "finite-difference"] = "analytic"
+             ) -> SimulationResult:
     """Simulate ``params`` following ``scenario`` and verify the result (docs/model.md §3–§5).
 
     Parameters
@@ -273,6 +278,10 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
         Largest solver step [s].
     max_steps : int
         Step budget; exceeding it raises :class:`SimulationError`.
+    jacobian : "analytic" | "finite-difference"
+        How the solver gets ∂f/∂y: from the component laws' partial derivatives (the
+        default), or by grouped forward differences of the right-hand side (a check of the
+        former; docs/simulation.md §5).
 
     Raises
     ------
@@ -283,6 +292,9 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
     """
     if initial not in ("startup", "equilibrium"):
         raise ValueError(f"initial must be 'startup' or 'equilibrium', got {initial!r}")
+    if jacobian not in ("analytic", "finite-difference"):
+        raise ValueError(f"jacobian must be 'analytic' or 'finite-difference', got {jacobian!r}")
+    jac_kind = JACOBIAN_ANALYTIC if jacobian == "analytic" else JACOBIAN_FD
     if atol is None:
         atol = rtol * ATOL_PER_RTOL
     if not (rtol > 0 and atol > 0 and max_step > 0):
@@ -311,7 +323,7 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
     ts = [np.array([0.0])]
     tsegs = [np.array([0.0])]
     ys = [y0[None, :].copy()]
-    counters = np.zeros(5, dtype=np.int64)
+    counters = np.zeros(6, dtype=np.int64)
     out_t = np.empty(_BUFFER)
     out_tseg = np.empty(_BUFFER)
     out_y = np.empty((_BUFFER, N_STATES))
@@ -329,7 +341,7 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
         status, t, h, n, bad = compiled(integrate)(
             t, target, y, h, rtol, atol, scales, max_step, max_steps - int(counters[2]), q,
             arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, arr.tstops, out_t, out_tseg, out_y,
-            counters)
+            counters, jac_kind)
         if n:
             ts.append(out_t[:n].copy())
             tsegs.append(out_tseg[:n].copy())
@@ -368,9 +380,11 @@ def simulate(params: CircuitParameters, scenario: Scenario, *, rtol: float = DEF
         float(mets["pump_inlet_pressure_min"].value)))
     checks = _metrics.compute_checks(mets, limits)
     checks += _metrics.failure_checks(mets, limits, scenario)
-    info = SolverInfo(METHOD, rtol, atol, max_step, int(counters[0]), int(counters[1]),
+    method = METHOD if jac_kind == JACOBIAN_ANALYTIC else METHOD_FD
+    info = SolverInfo(method, rtol, atol, max_step, int(counters[0]), int(counters[1]),
                       int(counters[4]), int(counters[2]), int(counters[3]), wall, True,
-                      f"reached t = {t_end:g} s", compile_seconds() - jit_start, cpu)
+                      f"reached t = {t_end:g} s", compile_seconds() - jit_start, cpu,
+                      int(counters[5]))
     return SimulationResult(time_arr, y_arr, sig, mets, settling, sse, checks, info, scenario,
                             initial, params,
                             {n_: float(v) for n_, v in zip(STATE_NAMES, y0, strict=True)})

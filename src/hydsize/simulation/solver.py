@@ -22,11 +22,27 @@ import math
 import numpy as np
 
 from hydsize.components._kernel import kernel
-from hydsize.simulation.jacobian import SQRT_EPS, jacobian
-from hydsize.simulation.model import evaluate
+from hydsize.simulation.jacobian import SQRT_EPS, jacobian, jacobian_analytic
+from hydsize.simulation.linalg import (
+    form_matrix,
+    lu_factor,
+    lu_factor_sparse,
+    lu_solve,
+    lu_solve_sparse,
+)
+from hydsize.simulation.model import depends_on_time, evaluate
 from hydsize.simulation.states import N_STATES, N_WORK, P_A, P_B, P_IN, P_OUT, P_RV, P_S, P_T
 
-METHOD = "RODAS3 (Sandu et al. 1997), L-stable Rosenbrock order 3(2), numba, FD Jacobian"
+METHOD = ("RODAS3 (Sandu et al. 1997), L-stable Rosenbrock order 3(2), numba, analytic "
+          "Jacobian")
+#: The method with the finite-difference Jacobian (``simulate(..., jacobian=...)``).
+METHOD_FD = ("RODAS3 (Sandu et al. 1997), L-stable Rosenbrock order 3(2), numba, "
+             "finite-difference Jacobian")
+
+#: ``jacobian_kind`` of :func:`integrate`: J from the component laws' partial derivatives
+#: (simulation/jacobian.py ``jacobian_analytic``) or by grouped forward differences.
+JACOBIAN_ANALYTIC = 0
+JACOBIAN_FD = 1
 
 STATUS_DONE = 0
 STATUS_BUFFER_FULL = 1
@@ -47,68 +63,26 @@ _ELO = 3.0
 
 
 @kernel
-def lu_factor(a: np.ndarray, piv: np.ndarray) -> bool:
-    """In-place LU with partial pivoting; False if singular."""
-    n = a.shape[0]
-    for k in range(n):
-        p = k
-        m = abs(a[k, k])
-        for i in range(k + 1, n):
-            if abs(a[i, k]) > m:
-                m = abs(a[i, k])
-                p = i
-        piv[k] = p
-        if m == 0.0 or not math.isfinite(m):
-            return False
-        if p != k:
-            for j in range(n):
-                tmp = a[k, j]
-                a[k, j] = a[p, j]
-                a[p, j] = tmp
-        inv = 1.0 / a[k, k]
-        for i in range(k + 1, n):
-            a[i, k] *= inv
-            f = a[i, k]
-            if f != 0.0:
-                for j in range(k + 1, n):
-                    a[i, j] -= f * a[k, j]
-    return True
-
-
-@kernel
-def lu_solve(a: np.ndarray, piv: np.ndarray, b: np.ndarray) -> None:
-    """Solve in place with the factors of :func:`lu_factor`."""
-    n = a.shape[0]
-    for k in range(n):
-        p = piv[k]
-        if p != k:
-            tmp = b[k]
-            b[k] = b[p]
-            b[p] = tmp
-    for i in range(n):
-        s = b[i]
-        for j in range(i):
-            s -= a[i, j] * b[j]
-        b[i] = s
-    for i in range(n - 1, -1, -1):
-        s = b[i]
-        for j in range(i + 1, n):
-            s -= a[i, j] * b[j]
-        b[i] = s / a[i, i]
+def _solve(w: np.ndarray, piv: np.ndarray, b: np.ndarray, dense: bool) -> None:
+    if dense:
+        lu_solve(w, piv, b)
+    else:
+        lu_solve_sparse(w, b)
 
 
 @kernel(entry="Tuple((i8, f8, f8, i8, i8))(f8, f8, f8[::1], f8, f8, f8, f8[::1], f8, i8, "
               "f8[::1], f8[::1], f8[::1], i8, f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], "
-              "f8[:, ::1], i8[::1])")
+              "f8[:, ::1], i8[::1], i8)")
 def integrate(t: float, t_end: float, y0: np.ndarray, h: float, rtol: float, atol: float,
               scales: np.ndarray, h_max: float, max_steps: int, q: np.ndarray, rt: np.ndarray,
               rx: np.ndarray, kind: int, lt: np.ndarray, lf: np.ndarray, tstops: np.ndarray,
               out_t: np.ndarray, out_tseg: np.ndarray, out_y: np.ndarray,
-              counters: np.ndarray) -> tuple[int, float, float, int, int]:
+              counters: np.ndarray, jacobian_kind: int) -> tuple[int, float, float, int, int]:
     """Integrate from ``t`` to ``t_end``; store every accepted step in the ``out_*`` buffers.
 
     Returns (status, t reached, next step size, rows stored, index of the bad state or −1).
-    ``counters`` accumulates [nfev, njev, accepted, rejected, lu] in place.
+    ``counters`` accumulates [nfev, njev, accepted, rejected, lu, dense lu] in place (the
+    last: factorisations that fell back from the sparse LU to the dense one).
     """
     n = N_STATES
     y = y0.copy()
@@ -120,8 +94,9 @@ def integrate(t: float, t_end: float, y0: np.ndarray, h: float, rtol: float, ato
     dj = np.empty(n)
     saved = np.empty(n)
     jac = np.zeros((n, n))  # entries no derivative reads stay 0 (jacobian.jacobian)
-    w = np.empty((n, n))
+    w = np.zeros((n, n))  # entries outside the LU's structure stay 0 (linalg.form_matrix)
     piv = np.empty(n, dtype=np.int64)
+    mag = np.empty(n)
     k1 = np.empty(n)
     k2 = np.empty(n)
     k3 = np.empty(n)
@@ -145,16 +120,24 @@ def integrate(t: float, t_end: float, y0: np.ndarray, h: float, rtol: float, ato
         if istop < tstops.shape[0] and tstops[istop] < t_end:
             t_stop = tstops[istop]
         t_seg = t
-        # Jacobian (grouped, simulation/jacobian.py) and time derivative by forward
-        # differences at (t, y)
+        # Jacobian at (t, y) (simulation/jacobian.py: analytic, or grouped forward
+        # differences) and ∂f/∂t by a forward difference where f reads t at all
         evaluate(t, t_seg, y, q, rt, rx, kind, lt, lf, f0, sig)
-        nj = jacobian(t, t_seg, y, q, rt, rx, kind, lt, lf, scales, f0, sig, f1, sig1, dj,
-                      saved, jac)
+        if jacobian_kind == JACOBIAN_FD:
+            nj = jacobian(t, t_seg, y, q, rt, rx, kind, lt, lf, scales, f0, sig, f1, sig1, dj,
+                          saved, jac)
+        else:
+            nj = jacobian_analytic(t, t_seg, y, q, rt, rx, kind, lt, lf, f0, sig, jac)
         dt = SQRT_EPS * max(abs(t), 1e-3)
-        evaluate(t + dt, t_seg, y, q, rt, rx, kind, lt, lf, f1, sig1)
-        for i in range(n):
-            dfdt[i] = (f1[i] - f0[i]) / dt
-        counters[0] += nj + 2
+        if depends_on_time(t, dt, t_seg, q, kind, lt):
+            evaluate(t + dt, t_seg, y, q, rt, rx, kind, lt, lf, f1, sig1)
+            for i in range(n):
+                dfdt[i] = (f1[i] - f0[i]) / dt
+            nj += 1
+        else:
+            for i in range(n):
+                dfdt[i] = 0.0
+        counters[0] += nj + 1
         counters[1] += 1
         while True:
             if h > h_max:
@@ -165,36 +148,43 @@ def integrate(t: float, t_end: float, y0: np.ndarray, h: float, rtol: float, ato
             if h < h_min:
                 return STATUS_STEP_TOO_SMALL, t, h, stored, bad
             ghinv = 1.0 / (h * _GAMMA)
-            for i in range(n):
-                for j in range(n):
-                    w[i, j] = -jac[i, j]
-                w[i, i] += ghinv
+            # W = I/(hγ) − J: sparse LU on the circuit's structure (simulation/linalg.py);
+            # dense with partial pivoting should a diagonal pivot lose its digits
+            form_matrix(jac, ghinv, w)
             counters[4] += 1
-            ok = lu_factor(w, piv)
+            dense = not lu_factor_sparse(w, mag)
+            ok = True
+            if dense:
+                counters[5] += 1
+                for i in range(n):
+                    for j in range(n):
+                        w[i, j] = -jac[i, j]
+                    w[i, i] += ghinv
+                ok = lu_factor(w, piv)
             err = np.inf
             if ok:
                 # stage 1
                 for i in range(n):
                     k1[i] = f0[i] + h * _G1 * dfdt[i]
-                lu_solve(w, piv, k1)
+                _solve(w, piv, k1, dense)
                 # stage 2 (a21 = 0: same f as stage 1)
                 for i in range(n):
                     k2[i] = f0[i] + _C21 / h * k1[i] + h * _G2 * dfdt[i]
-                lu_solve(w, piv, k2)
+                _solve(w, piv, k2, dense)
                 # stage 3
                 for i in range(n):
                     ys[i] = y[i] + _A31 * k1[i]
                 evaluate(t + h, t_seg, ys, q, rt, rx, kind, lt, lf, f1, sig)
                 for i in range(n):
                     k3[i] = f1[i] + (_C31 * k1[i] + _C32 * k2[i]) / h
-                lu_solve(w, piv, k3)
+                _solve(w, piv, k3, dense)
                 # stage 4
                 for i in range(n):
                     ys[i] = y[i] + _A41 * k1[i] + _A43 * k3[i]
                 evaluate(t + h, t_seg, ys, q, rt, rx, kind, lt, lf, f1, sig)
                 for i in range(n):
                     k4[i] = f1[i] + (_C41 * k1[i] + _C42 * k2[i] + _C43 * k3[i]) / h
-                lu_solve(w, piv, k4)
+                _solve(w, piv, k4, dense)
                 counters[0] += 2
                 s = 0.0
                 worst = 0.0
