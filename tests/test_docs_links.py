@@ -67,11 +67,11 @@ def test_scanner_finds_and_resolves_known_citations() -> None:
 
 
 def test_model_doc_keeps_the_section_numbering() -> None:
-    """docs/model.md has every section the citations use (§0–§5, §3.1–§3.9, items 1–8)."""
+    """docs/model.md has every section the citations use (§0–§6, §3.1–§3.9, items 1–8)."""
     text = (ROOT / "docs" / "model.md").read_text(encoding="utf-8")
     headings = re.findall(r"^#{2,3} (\d+(?:\.\d+)?)\.? ", text, flags=re.M)
     assert headings == ["0", "1", "2", "3", "3.1", "3.2", "3.3", "3.4", "3.5", "3.6", "3.7",
-                        "3.8", "3.9", "4", "5"]
+                        "3.8", "3.9", "4", "5", "6"]
     section = text.split("### Known inconsistencies", 1)[1].split("\n## 3.", 1)[0]
     assert re.findall(r"^(\d)\. \*\*", section, flags=re.M) == [str(i) for i in range(1, 9)]
 
