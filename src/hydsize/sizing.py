@@ -43,10 +43,28 @@ VELOCITY_CONSTANT = 0.37
 
 
 def natural_frequency(settling_time: float) -> float:
-    """Natural frequency of the reference response ω_n [rad/s] for ``settling_time`` [s].
+    """Return the natural frequency of the reference response ω_n [rad/s].
 
     ω_n = 6 / t_s  (4.1): critically damped, 2 % band.
 
+    Parameters
+    ----------
+    settling_time : float
+        Settling time t_s to the 2 % band [s].
+
+    Returns
+    -------
+    float
+        ω_n [rad/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.1), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     >>> natural_frequency(1.0)
     6.0
     """
@@ -54,10 +72,30 @@ def natural_frequency(settling_time: float) -> float:
 
 
 def max_velocity(max_step: float, omega_n: float) -> float:
-    """Maximum piston velocity v_max [m/s] for a step ``max_step`` [m] at ``omega_n`` [rad/s].
+    """Return the maximum piston velocity v_max [m/s] of the reference response.
 
     v_max = 0.37 · x_st · ω_n  (4.2).
 
+    Parameters
+    ----------
+    max_step : float
+        Largest position step x_st [m].
+    omega_n : float
+        Natural frequency of the reference response ω_n [rad/s] (4.1).
+
+    Returns
+    -------
+    float
+        v_max [m/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.2), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     >>> round(max_velocity(0.05, 6.0), 3)
     0.111
     """
@@ -65,10 +103,28 @@ def max_velocity(max_step: float, omega_n: float) -> float:
 
 
 def load_pressure(supply_pressure: float) -> float:
-    """Design load pressure p_L [Pa, gauge] for a symmetric cylinder and valve.
+    """Return the design load pressure p_L [Pa, gauge] for a symmetric cylinder and valve.
 
     p_L = 2/3 · p_S  (4.3): maximum power transfer through the valve.
 
+    Parameters
+    ----------
+    supply_pressure : float
+        Supply pressure p_S [Pa, gauge].
+
+    Returns
+    -------
+    float
+        p_L [Pa, gauge].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.3), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     The thesis's 70 bar supply gives 4.67 MPa (thesis §4.1):
 
     >>> f"{load_pressure(70e5):.3g}"
@@ -78,10 +134,34 @@ def load_pressure(supply_pressure: float) -> float:
 
 
 def required_area(viscous_friction: float, v_max: float, load_force: float, p_load: float) -> float:
-    """Required effective piston area A_e [m²].
+    """Return the required effective piston area A_e [m²].
 
     A_e = (B · v_max + F_L) / p_L  (4.4), with B [N·s/m], v_max [m/s], F_L [N], p_L [Pa].
 
+    Parameters
+    ----------
+    viscous_friction : float
+        Viscous friction coefficient B [N·s/m].
+    v_max : float
+        Maximum piston velocity [m/s] (4.2).
+    load_force : float
+        Load force F_L [N].
+    p_load : float
+        Design load pressure p_L [Pa, gauge] (4.3).
+
+    Returns
+    -------
+    float
+        A_e [m²].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.4), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     The thesis's load, 6880 N and 1000 N·s/m at 0.111 m/s against 4.67 MPa, needs
     1.50e-3 m² (thesis §4.1, (4.4)):
 
@@ -92,8 +172,28 @@ def required_area(viscous_friction: float, v_max: float, load_force: float, p_lo
 
 
 def required_flow(area: float, v_max: float) -> float:
-    """Flow the valve must pass at v_max [m³/s]: q = A · v_max  (4.5).
+    """Return the flow the valve must pass at v_max [m³/s]: q = A · v_max  (4.5).
 
+    Parameters
+    ----------
+    area : float
+        Effective piston area A of the chosen cylinder [m²].
+    v_max : float
+        Maximum piston velocity [m/s] (4.2).
+
+    Returns
+    -------
+    float
+        q [m³/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.5), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     The CGT3 50/22 annulus π/4·(50² − 22²) mm² at 0.111 m/s: 1.76e-4 m³/s, the thesis's
     10.55 L/min (thesis §4.1, (4.5)):
 
@@ -107,8 +207,32 @@ def required_flow(area: float, v_max: float) -> float:
 def load_pressure_at_vmax(
     viscous_friction: float, v_max: float, load_force: float, area: float
 ) -> float:
-    """Load pressure at v_max with the chosen area [Pa]: (B · v_max + F_L) / A  (4.6).
+    """Return the load pressure at v_max with the chosen area [Pa]: (B · v_max + F_L) / A  (4.6).
 
+    Parameters
+    ----------
+    viscous_friction : float
+        Viscous friction coefficient B [N·s/m].
+    v_max : float
+        Maximum piston velocity [m/s] (4.2).
+    load_force : float
+        Load force F_L [N].
+    area : float
+        Effective piston area A of the chosen cylinder [m²].
+
+    Returns
+    -------
+    float
+        p_L,vmax [Pa, gauge]; negative when the load aids the motion.
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.6), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     The thesis's load on the CGT3 50/22 annulus: 4.42 MPa (thesis §4.1, (4.6)):
 
     >>> area = math.pi / 4 * (0.050**2 - 0.022**2)
@@ -119,8 +243,28 @@ def load_pressure_at_vmax(
 
 
 def valve_pressure_drop(supply_pressure: float, p_load_vmax: float) -> float:
-    """Total pressure drop across the valve at v_max [Pa]: Δp_T = p_S − p_L,vmax  (4.7).
+    """Return the total pressure drop across the valve at v_max [Pa]: Δp_T = p_S − p_L,vmax  (4.7).
 
+    Parameters
+    ----------
+    supply_pressure : float
+        Supply pressure p_S [Pa, gauge].
+    p_load_vmax : float
+        Load pressure at v_max p_L,vmax [Pa, gauge] (4.6).
+
+    Returns
+    -------
+    float
+        Δp_T [Pa] (a pressure difference).
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.7), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     70 bar less the thesis's 4.42 MPa: 2.58 MPa (thesis §4.1, (4.7)):
 
     >>> f"{valve_pressure_drop(70e5, 4.42e6):.3g}"
@@ -130,8 +274,28 @@ def valve_pressure_drop(supply_pressure: float, p_load_vmax: float) -> float:
 
 
 def flow_coefficient(flow: float, pressure_drop: float) -> float:
-    """Valve flow coefficient K_v [m³/(s·√Pa)] = q / √Δp  (4.8), Δp the **total** drop.
+    """Return the valve flow coefficient K_v [m³/(s·√Pa)] = q / √Δp  (4.8), Δp the **total** drop.
 
+    Parameters
+    ----------
+    flow : float
+        Flow q the valve must pass [m³/s] (4.5).
+    pressure_drop : float
+        Total pressure drop across the valve Δp_T [Pa] (4.7).
+
+    Returns
+    -------
+    float
+        K_v [m³/(s·√Pa)].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.8), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     The thesis's 1.76e-4 m³/s at 2.58 MPa needs K_v = 1.1e-7 (thesis §4.1, (4.8)):
 
     >>> f"{flow_coefficient(1.76e-4, 2.58e6):.2g}"
@@ -141,8 +305,28 @@ def flow_coefficient(flow: float, pressure_drop: float) -> float:
 
 
 def kv_band(kv_required: float, factor: float = 2.0) -> tuple[float, float]:
-    """Acceptance band of the catalogue K_v: K_v/2 ≤ K_v,cat ≤ 2·K_v  (4.9).
+    """Return the acceptance band of the catalogue K_v: K_v/2 ≤ K_v,cat ≤ 2·K_v  (4.9).
 
+    Parameters
+    ----------
+    kv_required : float
+        Required flow coefficient K_v [m³/(s·√Pa)] (4.8).
+    factor : float
+        Width of the band [-]: the thesis's 2.
+
+    Returns
+    -------
+    tuple of float
+        (K_v / factor, K_v · factor) [m³/(s·√Pa)].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.9), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+
+    Examples
+    --------
     The thesis's K_v = 1.1e-7 accepts 0.55e-7 … 2.2e-7 (thesis §4.1, (4.9)), which the
     Moog 760 10 gpm's 2.40e-7 of Table 4.3 misses and its 5 gpm's 1.20e-7 meets:
 
@@ -153,8 +337,27 @@ def kv_band(kv_required: float, factor: float = 2.0) -> tuple[float, float]:
 
 
 def area_ratio(reservoir_pressure: float, supply_pressure: float) -> float:
-    """Bootstrap reservoir area ratio A_S/A_T = p_T / p_S  (3.38), both gauge [Pa].
+    """Return the bootstrap reservoir area ratio A_S/A_T = p_T / p_S  (3.38), both gauge [Pa].
 
+    Parameters
+    ----------
+    reservoir_pressure : float
+        Target static reservoir pressure p_T [Pa, gauge].
+    supply_pressure : float
+        Supply pressure p_S [Pa, gauge].
+
+    Returns
+    -------
+    float
+        A_S/A_T [-].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.38).
+
+    Examples
+    --------
     The thesis's 2.8 bar reservoir on a 70 bar supply: 0.04 (thesis §4.1, (3.38)):
 
     >>> area_ratio(2.8e5, 70e5)
@@ -164,18 +367,54 @@ def area_ratio(reservoir_pressure: float, supply_pressure: float) -> float:
 
 
 def accumulator_precharge(fraction: float, working_pressure: float) -> float:
-    """Gas pre-charge p_0 = fraction × working pressure [Pa, gauge] (thesis: 0.7…0.9), as set
-    on the ground at the charging temperature (:func:`accumulator_precharge_abs`)."""
+    """Return the gas pre-charge p_0 = fraction × working pressure [Pa, gauge].
+
+    The thesis takes a fraction of 0.7…0.9; the pre-charge is as set on the ground at the
+    charging temperature (:func:`accumulator_precharge_abs`).
+
+    Parameters
+    ----------
+    fraction : float
+        Pre-charge fraction [-] (thesis: 0.7…0.9).
+    working_pressure : float
+        Accumulator working pressure p_1 [Pa, gauge].
+
+    Returns
+    -------
+    float
+        p_0 [Pa, gauge].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024 (the fraction 0.7…0.9).
+    """
     return fraction * working_pressure
 
 
 def accumulator_precharge_abs(req: Requirements, precharge: float) -> float:
-    """The pre-charge ``precharge`` [Pa gauge, set on the ground at the requirements'
-    charging temperature] as the gas holds it at the design's gas temperature [Pa, ABSOLUTE].
+    """Return the pre-charge at the design's gas temperature [Pa, ABSOLUTE].
 
-    Charged on the ground: + the ISA sea-level pressure; at the gas temperature T (the
-    environment's fluid temperature when it names one, else the charging temperature T_0):
-    × T/T_0 (:func:`hydsize.components.accumulator.precharge_at`, HYDAC FPU manual §4.1).
+    ``precharge`` is set on the ground at the requirements' charging temperature.  Charged on
+    the ground: + the ISA sea-level pressure; at the gas temperature T (the environment's fluid
+    temperature when it names one, else the charging temperature T_0): × T/T_0
+    (:func:`hydsize.components.accumulator.precharge_at`, HYDAC FPU manual §4.1).
+
+    Parameters
+    ----------
+    req : Requirements
+        The requirements (charging temperature T_0, fluid temperature).
+    precharge : float
+        Pre-charge p_0 [Pa, gauge], set on the ground at the charging temperature.
+
+    Returns
+    -------
+    float
+        The pre-charge the gas holds at T [Pa, ABSOLUTE].
+
+    References
+    ----------
+    HYDAC, FPU manual, p. 44, §4.1.
     """
     gas = (req.fluid_temperature if req.fluid_name is not None
            and req.fluid_temperature is not None else req.accumulator_charging_temperature)
@@ -186,11 +425,32 @@ def accumulator_precharge_abs(req: Requirements, precharge: float) -> float:
 def hydraulic_natural_frequency(
     bulk_modulus: float, area: float, total_volume: float, mass: float
 ) -> float:
-    """Hydraulic natural frequency of a symmetric cylinder at mid-stroke ω_h [rad/s].
+    """Return the hydraulic natural frequency ω_h [rad/s] of a symmetric cylinder at mid-stroke.
 
-    ω_h = √(4 β A² / (V_t M))  (docs/model.md §2, standard practice; Merritt 1967 §6.3),
-    β [Pa], A [m²], V_t total oil volume of both chambers [m³], M moving mass [kg].
+    ω_h = √(4 β A² / (V_t M))  (docs/model.md §2, standard practice; Merritt 1967 §6.3).
 
+    Parameters
+    ----------
+    bulk_modulus : float
+        Effective bulk modulus of the oil β [Pa].
+    area : float
+        Effective piston area A [m²].
+    total_volume : float
+        Total oil volume of both chambers V_t [m³].
+    mass : float
+        Moving mass M [kg].
+
+    Returns
+    -------
+    float
+        ω_h [rad/s].
+
+    References
+    ----------
+    Merritt, H. E., *Hydraulic Control Systems*, Wiley, 1967, §6.3.
+
+    Examples
+    --------
     The thesis's CGT3 50/22-500 (Table 4.1: annulus 1.58e-3 m², oil volume 3.95e-4 m³) with
     its 13.1 kg at β = 1.4 GPa: about 1640 rad/s, 270 times the ω_n = 6 rad/s of (4.1), so
     the criterion ω_h ≥ 3·ω_n is far from binding (hand value √(4·1.4e9·1.58e-3²/(3.95e-4·13.1))
@@ -212,7 +472,7 @@ ASSUMED_AREA_RATIO = 2.0
 
 def meter_in_pressure_drop(supply_pressure: float, return_pressure: float, force: float,
                            area_in: float, area_out: float, edge_ratio: float) -> float:
-    """Drop across the meter-in edge of a cylinder moving steadily [Pa] (D.2).
+    """Return the drop across the meter-in edge of a cylinder moving steadily [Pa] (D.2).
 
     The moving piston is fed through the supply edge of the chamber it moves into (area
     ``area_in`` A_i, edge coefficient K_i) and drains the other chamber (A_o, K_o) to the
@@ -234,6 +494,19 @@ def meter_in_pressure_drop(supply_pressure: float, return_pressure: float, force
         K_i/K_o [-]: 1 for a symmetric spool; extension r, retraction 1/r for a spool of
         flow ratio r = K_A/K_B.
 
+    Returns
+    -------
+    float
+        Δp_i [Pa] (a pressure difference).
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.5), (3.8).  (D.2) is hydsize's, docs/model.md §2 "Differential
+    cylinders".
+
+    Examples
+    --------
     For a symmetric valve and cylinder (A_i = A_o, K_i = K_o) it is the thesis's equal
     split of (4.7) over two edges, (p_S − p_T − F/A)/2.
 
@@ -247,16 +520,49 @@ def meter_in_pressure_drop(supply_pressure: float, return_pressure: float, force
 
 def meter_out_pressure_drop(meter_in_drop: float, area_in: float, area_out: float,
                             edge_ratio: float) -> float:
-    """Drop across the meter-out edge Δp_o = (A_o K_i/(A_i K_o))² Δp_i [Pa] (D.2)."""
+    """Return the drop across the meter-out edge Δp_o = (A_o K_i/(A_i K_o))² Δp_i [Pa] (D.2).
+
+    Parameters
+    ----------
+    meter_in_drop : float
+        Drop across the meter-in edge Δp_i [Pa] (D.2).
+    area_in, area_out : float
+        A_i, A_o [m²]: extension A_A, A_B; retraction A_B, A_A.
+    edge_ratio : float
+        K_i/K_o [-].
+
+    Returns
+    -------
+    float
+        Δp_o [Pa] (a pressure difference).
+    """
     return (area_out / area_in * edge_ratio) ** 2 * meter_in_drop
 
 
 def steady_velocity(edge_coefficient_in: float, opening: float, meter_in_drop: float,
                     area_in: float) -> float:
-    """Steady piston speed v = K_i u √Δp_i / A_i [m/s] (D.3), from the meter-in edge (3.8).
+    """Return the steady piston speed v = K_i u √Δp_i / A_i [m/s] (D.3), from the meter-in edge (3.8).
 
-    ``edge_coefficient_in`` K_i [m³/(s·√Pa)] (K_edge,A extending, K_edge,B retracting),
-    ``opening`` u [-], ``meter_in_drop`` (D.2) [Pa], ``area_in`` [m²].
+    Parameters
+    ----------
+    edge_coefficient_in : float
+        K_i [m³/(s·√Pa)] (K_edge,A extending, K_edge,B retracting).
+    opening : float
+        Valve opening u [-].
+    meter_in_drop : float
+        Drop across the meter-in edge Δp_i [Pa] (D.2).
+    area_in : float
+        Area of the chamber the piston moves into A_i [m²].
+
+    Returns
+    -------
+    float
+        v [m/s]; 0 when Δp_i ≤ 0.
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.8).
     """
     if meter_in_drop <= 0.0:
         return 0.0
@@ -266,7 +572,7 @@ def steady_velocity(edge_coefficient_in: float, opening: float, meter_in_drop: f
 def reversal_pressure_jump(supply_pressure: float, return_pressure: float,
                            extension_load: float, retraction_load: float, area_a: float,
                            area_b: float, flow_ratio: float = 1.0) -> float:
-    """Jump of p_A when the motion reverses from extension to retraction [Pa] (D.4).
+    """Return the jump of p_A when the motion reverses from extension to retraction [Pa] (D.4).
 
     Moving slowly out, p_A = p_S − Δp_A (D.2); moving slowly in, p_A = p_T + Δp_o of the
     retraction, A_A draining through its meter-out edge.  The difference is
@@ -275,6 +581,22 @@ def reversal_pressure_jump(supply_pressure: float, return_pressure: float,
 
     (loads at v → 0: F_L out, F_R in); it is 0 for a double-rod cylinder with a symmetric
     spool and for a spool matched to the area ratio (r = φ), where both sides give (D.1).
+
+    Parameters
+    ----------
+    supply_pressure, return_pressure : float
+        p_S, p_T [Pa, gauge].
+    extension_load, retraction_load : float
+        F_L opposing extension, F_R opposing retraction [N].
+    area_a, area_b : float
+        A_A (full bore), A_B (annulus) [m²].
+    flow_ratio : float
+        Flow ratio of the spool r = K_A/K_B [-].
+
+    Returns
+    -------
+    float
+        Δp_A,rev [Pa] (a pressure difference).
     """
     dp_a = meter_in_pressure_drop(supply_pressure, return_pressure, extension_load,
                                   area_a, area_b, flow_ratio)
@@ -288,7 +610,7 @@ def reversal_pressure_jump(supply_pressure: float, return_pressure: float,
 def side_flow_coefficient(flow_in: float, supply_pressure: float, load_pressure_in: float,
                           area_in: float, area_out: float, edge_ratio: float,
                           a_over_in: float) -> float:
-    """Catalogue K_v,cat a valve needs to move one way at ``flow_in`` [m³/(s·√Pa)] (D.5).
+    """Return the catalogue K_v,cat a valve needs to move one way at ``flow_in`` [m³/(s·√Pa)] (D.5).
 
     The meter-in edge must pass q_i = A_i v_max across Δp_i of (D.2) (p_T neglected, as
     (4.7) does, F = p_L,i A_i with p_L,i = (B v_max + F)/A_i (4.6)):
@@ -298,6 +620,31 @@ def side_flow_coefficient(flow_in: float, supply_pressure: float, load_pressure_
     K_v,cat refers to the valve's A edges (its rated flow, K_edge,A = √2 K_v,cat,
     docs/model.md §2 item 1); ``a_over_in`` = K_A/K_i is 1 extending and r retracting.
     For a symmetric valve and cylinder Δp_i = (p_S − p_L)/2 and (D.5) is (4.8).
+
+    Parameters
+    ----------
+    flow_in : float
+        Flow into the moving chamber q_i = A_i v_max [m³/s].
+    supply_pressure : float
+        p_S [Pa, gauge].
+    load_pressure_in : float
+        p_L,i [Pa, gauge] (4.6) on the meter-in area.
+    area_in, area_out : float
+        A_i, A_o [m²].
+    edge_ratio : float
+        K_i/K_o [-].
+    a_over_in : float
+        K_A/K_i [-].
+
+    Returns
+    -------
+    float
+        K_v,cat [m³/(s·√Pa)]; ``inf`` when Δp_i ≤ 0.
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (4.6)–(4.8).
     """
     dp_in = meter_in_pressure_drop(supply_pressure, 0.0, load_pressure_in * area_in, area_in,
                                    area_out, edge_ratio)
@@ -310,7 +657,26 @@ def valve_flow_coefficients(supply_pressure: float, flow_extension: float,
                             flow_retraction: float, p_load_extension: float,
                             p_load_retraction: float, area_a: float, area_b: float,
                             flow_ratio: float = 1.0) -> tuple[float, float]:
-    """(K_v,ext, K_v,ret) of (D.5) for a spool of flow ratio r = K_A/K_B [m³/(s·√Pa)]."""
+    """Return (K_v,ext, K_v,ret) of (D.5) for a spool of flow ratio r = K_A/K_B [m³/(s·√Pa)].
+
+    Parameters
+    ----------
+    supply_pressure : float
+        p_S [Pa, gauge].
+    flow_extension, flow_retraction : float
+        q_A = A_A v_max, q_B = A_B v_max [m³/s].
+    p_load_extension, p_load_retraction : float
+        p_L,vmax of each direction [Pa, gauge] (4.6).
+    area_a, area_b : float
+        A_A (full bore), A_B (annulus) [m²].
+    flow_ratio : float
+        r = K_A/K_B [-].
+
+    Returns
+    -------
+    tuple of float
+        (K_v,ext, K_v,ret) [m³/(s·√Pa)].
+    """
     ext = side_flow_coefficient(flow_extension, supply_pressure, p_load_extension, area_a,
                                 area_b, flow_ratio, 1.0)
     ret = side_flow_coefficient(flow_retraction, supply_pressure, p_load_retraction, area_b,
@@ -320,17 +686,46 @@ def valve_flow_coefficients(supply_pressure: float, flow_extension: float,
 
 def hydraulic_stiffness(bulk_modulus: float, area_a: float, area_b: float, volume_a: float,
                         volume_b: float) -> float:
-    """Oil-column stiffness of the two chambers k_h = β (A_A²/V_A + A_B²/V_B) [N/m] (D.6)."""
+    """Return the oil-column stiffness of the two chambers k_h = β (A_A²/V_A + A_B²/V_B) [N/m] (D.6).
+
+    Parameters
+    ----------
+    bulk_modulus : float
+        Effective bulk modulus β [Pa].
+    area_a, area_b : float
+        A_A, A_B [m²].
+    volume_a, volume_b : float
+        Oil volumes of chambers A and B V_A, V_B [m³].
+
+    Returns
+    -------
+    float
+        k_h [N/m].
+    """
     return bulk_modulus * (area_a**2 / volume_a + area_b**2 / volume_b)  # Eq. (D.6)
 
 
 def worst_position(area_a: float, area_b: float, stroke: float, dead_volume_a: float = 0.0,
                    dead_volume_b: float = 0.0) -> float:
-    """Piston position x* [m from mid-stroke] of the lowest hydraulic stiffness (D.7).
+    """Return the piston position x* [m from mid-stroke] of the lowest hydraulic stiffness (D.7).
 
     dk_h/dx = 0 of (D.6) with V_A = V_A0 + A_A (L/2 + x), V_B = V_B0 + A_B (L/2 − x) gives
     V_A / V_B = (A_A/A_B)^{3/2} = φ^{3/2} (D.7), solved for x and kept within the stroke;
     x* = 0 (mid-stroke) for equal areas and dead volumes.
+
+    Parameters
+    ----------
+    area_a, area_b : float
+        A_A, A_B [m²].
+    stroke : float
+        Stroke L [m].
+    dead_volume_a, dead_volume_b : float
+        Dead volumes V_A0, V_B0 [m³].
+
+    Returns
+    -------
+    float
+        x* [m], within ±L/2.
     """
     k = (area_a / area_b) ** 1.5
     x = ((k * (dead_volume_b + area_b * 0.5 * stroke) - dead_volume_a - area_a * 0.5 * stroke)
@@ -341,14 +736,36 @@ def worst_position(area_a: float, area_b: float, stroke: float, dead_volume_a: f
 def hydraulic_natural_frequency_min(bulk_modulus: float, area_a: float, area_b: float,
                                     stroke: float, mass: float, dead_volume_a: float = 0.0,
                                     dead_volume_b: float = 0.0) -> tuple[float, float]:
-    """Lowest hydraulic natural frequency over the stroke ω_h,min [rad/s] and where (D.8).
+    """Return the lowest hydraulic natural frequency over the stroke ω_h,min [rad/s] and where (D.8).
 
     ω_h = √(k_h / M) of (D.6) at the worst position x* of (D.7).  Without dead volumes
 
         ω_h,min = √(β (√A_A + √A_B)² / (L M))                                       (D.8)
 
     at L/2 + x* = √φ L/(1 + √φ) from the A end; with A_A = A_B = A it is the symmetric
-    √(4 β A² / (V_t M)), V_t = A L, at mid-stroke.  Returns (ω_h,min, x*).
+    √(4 β A² / (V_t M)), V_t = A L, at mid-stroke.
+
+    Parameters
+    ----------
+    bulk_modulus : float
+        Effective bulk modulus β [Pa].
+    area_a, area_b : float
+        A_A, A_B [m²].
+    stroke : float
+        Stroke L [m].
+    mass : float
+        Moving mass M [kg].
+    dead_volume_a, dead_volume_b : float
+        Dead volumes V_A0, V_B0 [m³].
+
+    Returns
+    -------
+    tuple of float
+        (ω_h,min [rad/s], x* [m from mid-stroke]).
+
+    References
+    ----------
+    Merritt, H. E., *Hydraulic Control Systems*, Wiley, 1967, §6.3 (the symmetric case).
     """
     x = worst_position(area_a, area_b, stroke, dead_volume_a, dead_volume_b)
     va = dead_volume_a + area_a * (0.5 * stroke + x)
@@ -405,6 +822,7 @@ class SizingResult:
     differential_volume: float = 0.0  #: [m³] (A_A − A_B) L the reservoir takes up
 
     def as_dict(self) -> dict[str, float]:
+        """Return the fields as a dict keyed by the public JSON names (SI)."""
         return asdict(self)
 
     @property
@@ -445,18 +863,51 @@ SIZING_SIGNED = frozenset({"p_load_vmax_retraction", "omega_h_position"})
 
 
 def size_required_area(req: Requirements) -> float:
-    """Required effective area A_e [m²] from the requirements alone, (4.1)–(4.4)."""
+    """Return the required effective area A_e [m²] from the requirements alone, (4.1)–(4.4).
+
+    Parameters
+    ----------
+    req : Requirements
+        The requirements (SI).
+
+    Returns
+    -------
+    float
+        A_e [m²].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.1)–(4.4), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
+    """
     w = natural_frequency(req.settling_time)
     v = max_velocity(req.max_step, w)
     return required_area(req.viscous_friction, v, req.load_force, load_pressure(req.supply_pressure))
 
 
 def size_required_rod_side_area(req: Requirements) -> float:
-    """Required area A_e,B [m²] of the retraction side, (4.4) with the retraction load (D.9).
+    """Return the required area A_e,B [m²] of the retraction side, (4.4) with the retraction load (D.9).
 
     A_e,B = (B v_max + F_R)/p_L with F_R the load opposing retraction (−F_L when F_L aids
     it); 0 when the load's help exceeds the friction.  For a double-rod cylinder A_e
     covers both sides (its load aids retraction).
+
+    Parameters
+    ----------
+    req : Requirements
+        The requirements (SI).
+
+    Returns
+    -------
+    float
+        A_e,B [m²] (≥ 0).
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (4.4), after Furst, F. L.; De Negri, V. J.,
+    *Projeto de sistemas hidráulicos de controle de posição*, UFSC, 2002.
     """
     w = natural_frequency(req.settling_time)
     v = max_velocity(req.max_step, w)
@@ -465,7 +916,19 @@ def size_required_rod_side_area(req: Requirements) -> float:
 
 
 def requirement_cylinder_areas(req: Requirements) -> tuple[float, float] | None:
-    """(A_A, A_B) [m²] of ``[cylinder] bore``/``rod`` when given, else None."""
+    """Return (A_A, A_B) [m²] of ``[cylinder] bore``/``rod`` when given, else None.
+
+    Parameters
+    ----------
+    req : Requirements
+        The requirements (SI).
+
+    Returns
+    -------
+    tuple of float or None
+        (A_A, A_B) [m²]: full bore and annulus of a differential cylinder, the annulus twice
+        for a double-rod one; None without bore and rod.
+    """
     if req.cylinder_bore is None or req.cylinder_rod is None:
         return None
     full = math.pi / 4.0 * req.cylinder_bore**2
@@ -504,6 +967,11 @@ def size_system(
     flow_ratio : float
         Flow ratio r = K_A/K_B of the spool the design's K_v is sized for (D.5); 1: a
         symmetric spool.
+
+    Returns
+    -------
+    SizingResult
+        Every quantity of the chain (SI; pressures gauge).
 
     Raises
     ------
@@ -639,7 +1107,7 @@ def with_accumulator_hold(s: SizingResult, req: Requirements, *, valve_leakage: 
                           pump_leakage: float, pump_flow: float | None = None,
                           area_ratio_: float | None = None,
                           valve_leakage_test_pressure: float | None = None) -> SizingResult:
-    """``s`` with the accumulator volume re-sized for the chosen servo valve's leakage.
+    """Return ``s`` with the accumulator volume re-sized for the chosen servo valve's leakage.
 
     Adds the pump-loss hold (b) of :func:`accumulator_volume_required` when the requirements
     give ``[accumulator] hold_time``; ``pump_flow`` and ``area_ratio_`` default to the
@@ -648,6 +1116,34 @@ def with_accumulator_hold(s: SizingResult, req: Requirements, *, valve_leakage: 
     (K_vin, rated at ``valve_leakage_test_pressure``, default 21 MPa) laminar, its pilot an
     orifice, the pump's ``pump_leakage`` laminar, each laminar one at the requirements' fluid
     viscosity from its reference viscosity (components/servo_valve.py, pump.py).
+
+    Parameters
+    ----------
+    s : SizingResult
+        The sizing to re-size.
+    req : Requirements
+        The requirements (SI).
+    valve_leakage : float
+        Spool leakage of the servo valve K_vin [m³/(s·√Pa)], rated at
+        ``valve_leakage_test_pressure``.
+    pilot_leakage : float
+        Pilot leakage K_pilot [m³/(s·√Pa)] (3.10).
+    edge_coefficient : float
+        Coefficient of one open metering edge K_edge [m³/(s·√Pa)].
+    pump_leakage : float
+        Laminar leakage coefficient of the stopped pump K_leak [m³/(s·Pa)] (3.22), at its
+        reference viscosity.
+    pump_flow : float, optional
+        Pump delivery [m³/s]; default ``s.pump_flow``.
+    area_ratio_ : float, optional
+        Reservoir area ratio A_S/A_T [-]; default ``s.area_ratio``.
+    valve_leakage_test_pressure : float, optional
+        Pressure drop at which ``valve_leakage`` is rated [Pa]; default 21 MPa.
+
+    Returns
+    -------
+    SizingResult
+        ``s`` with the accumulator volumes [m³] and hold pressure [Pa, gauge] replaced.
     """
     import dataclasses
 
@@ -690,7 +1186,7 @@ MOTION_PRESSURE_DROP = 0.10
 
 def gas_delivery_factor(precharge_abs: float, working: float, high: float, low: float,
                         ambient: float, gamma: float = ADIABATIC_EXPONENT) -> float:
-    """Fluid delivered per unit gas volume between ``high`` and ``low`` [-].
+    """Return the fluid delivered per unit gas volume between ``high`` and ``low`` [-].
 
     The accumulator's one gas law (:func:`hydsize.components.accumulator.delivery_factor`,
     the simulation's too): the gas, pre-charged to ``precharge_abs`` p_0 [Pa, ABSOLUTE, at
@@ -704,6 +1200,26 @@ def gas_delivery_factor(precharge_abs: float, working: float, high: float, low: 
     capped at p_1 and ``low`` floored at p_0 (below its pre-charge the accumulator is
     empty).  ``working``, ``high``, ``low`` gauge [Pa].
 
+    Parameters
+    ----------
+    precharge_abs : float
+        Pre-charge p_0 at the gas temperature [Pa, absolute].
+    working : float
+        Working pressure p_1 [Pa, gauge].
+    high, low : float
+        Pressures between which the accumulator delivers [Pa, gauge].
+    ambient : float
+        Operating ambient pressure [Pa, absolute].
+    gamma : float
+        Polytropic exponent of the discharge γ [-] (1.4: adiabatic nitrogen).
+
+    Returns
+    -------
+    float
+        ΔV / V_0 [-].
+
+    Examples
+    --------
     >>> round(gas_delivery_factor(67.5e5 + 101325.0, 75e5, 75e5, 67.5e5, 101325.0), 4)
     0.0694
     """
@@ -713,7 +1229,7 @@ def gas_delivery_factor(precharge_abs: float, working: float, high: float, low: 
 
 def motion_deficit_volume(area: float, max_step: float, omega_n: float,
                           pump_flow: float) -> float:
-    """Volume the pump cannot give during the largest step [m³].
+    """Return the volume the pump cannot give during the largest step [m³].
 
     The reference response of the sizing, x(t) = x_st (1 − (1 + ω_n t) e^{−ω_n t}) (critically
     damped, (4.1)–(4.2)), asks the flow A ẋ(t) = A x_st ω_n² t e^{−ω_n t}; the deficit is
@@ -721,6 +1237,22 @@ def motion_deficit_volume(area: float, max_step: float, omega_n: float,
     in closed form between the two times t_1 < 1/ω_n < t_2 at which A ẋ = q_pump:
     [−A x_st (1 + ω_n t) e^{−ω_n t}] from t_1 to t_2 − q_pump (t_2 − t_1).  Pure Python
     (``hydsize size`` imports no numpy).
+
+    Parameters
+    ----------
+    area : float
+        Effective piston area A [m²].
+    max_step : float
+        Largest position step x_st [m].
+    omega_n : float
+        Natural frequency of the reference response ω_n [rad/s] (4.1).
+    pump_flow : float
+        Pump delivery q_pump [m³/s].
+
+    Returns
+    -------
+    float
+        Deficit volume [m³] (≥ 0).
     """
     a, w = area * abs(max_step), omega_n
     if a <= 0.0 or w <= 0.0 or pump_flow >= a * w / math.e:
@@ -756,12 +1288,32 @@ def motion_deficit_volume(area: float, max_step: float, omega_n: float,
 
 def hold_pressure(load_force: float, area: float, area_ratio_: float, leakage_flow: float,
                   edge_coefficient: float, margin: float = HOLD_PRESSURE_MARGIN) -> float:
-    """Lowest p_S [Pa gauge] that still holds the design load after a pump loss.
+    """Return the lowest p_S [Pa gauge] that still holds the design load after a pump loss.
 
     The piston needs p_A − p_B = F_L/A; the valve feeds the leakage through an open metering
     edge, Δp = (q_L/K_edge)²; with the bootstrap reservoir p_T = p_S·A_S/A_T (3.38), so
 
         p_hold = (1 + m) (F_L/A + (q_L/K_edge)²) / (1 − A_S/A_T).
+
+    Parameters
+    ----------
+    load_force : float
+        Load force F_L [N] (its magnitude is used).
+    area : float
+        Effective piston area A [m²].
+    area_ratio_ : float
+        Reservoir area ratio A_S/A_T [-] (3.38).
+    leakage_flow : float
+        Leakage q_L [m³/s].
+    edge_coefficient : float
+        Coefficient of the open metering edge K_edge [m³/(s·√Pa)]; ≤ 0 ignores the edge drop.
+    margin : float
+        Margin m [-] (hydsize choice: 10 %).
+
+    Returns
+    -------
+    float
+        p_hold [Pa, gauge].
     """
     dp_edge = (leakage_flow / edge_coefficient) ** 2 if edge_coefficient > 0 else 0.0
     return (1.0 + margin) * (abs(load_force) / area + dp_edge) / (1.0 - area_ratio_)
@@ -770,7 +1322,7 @@ def hold_pressure(load_force: float, area: float, area_ratio_: float, leakage_fl
 def hold_leakage_flow(pressure: float, area_ratio_: float, valve_leakage: float,
                       pilot_leakage: float, pump_leakage: float = 0.0,
                       valve_laminar_leakage: float = 0.0) -> float:
-    """Leakage out of node S at p_S = ``pressure`` with the pump stopped [m³/s].
+    """Return the leakage out of node S at p_S = ``pressure`` with the pump stopped [m³/s].
 
     q_L = (1 − r)[(√2 K_vin + K_pilot) √((1 − r) p) + (K_lam + K_leak) (1 − r) p]: the valve's
     spool at null with p_A = p_B = (p_S + p_T)/2 — an orifice-law leakage K_vin (3.8) or a
@@ -779,6 +1331,31 @@ def hold_leakage_flow(pressure: float, area_ratio_: float, valve_leakage: float,
     leakage backwards (3.22); r = A_S/A_T of which the bootstrap piston returns r of the
     leaked volume to node S (the law the simulation is tested against, docs/simulation.md
     Events).  Coefficients at the fluid's viscosity.
+
+    Parameters
+    ----------
+    pressure : float
+        Supply pressure p_S [Pa, gauge].
+    area_ratio_ : float
+        Reservoir area ratio r = A_S/A_T [-].
+    valve_leakage : float
+        Orifice-law spool leakage K_vin [m³/(s·√Pa)] (3.8).
+    pilot_leakage : float
+        Pilot leakage K_pilot [m³/(s·√Pa)] (3.10).
+    pump_leakage : float
+        Laminar leakage of the stopped pump K_leak [m³/(s·Pa)] (3.22).
+    valve_laminar_leakage : float
+        Laminar spool leakage per edge K_lam [m³/(s·Pa)].
+
+    Returns
+    -------
+    float
+        q_L [m³/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.8), (3.10), (3.22).
     """
     r = area_ratio_
     dp = (1.0 - r) * pressure
@@ -806,7 +1383,7 @@ def accumulator_volume_required(
     pilot_leakage: float = 0.0, pump_leakage: float = 0.0, edge_coefficient: float = 0.0,
     valve_laminar_leakage: float = 0.0,
 ) -> AccumulatorSizing:
-    """Gas volume V_0 [m³] for (a) the motion deficit and (b) the pump-loss hold.
+    """Return the gas volume V_0 [m³] for (a) the motion deficit and (b) the pump-loss hold.
 
     (a) ΔV_a = :func:`motion_deficit_volume`, delivered from p_1 down to (1 − 10 %) p_1.
     (b) ΔV_b = q_L(p_high) · hold_time, the leakage at the highest hold pressure (an upper
@@ -815,8 +1392,48 @@ def accumulator_volume_required(
     the hold pressure (:func:`hold_pressure`).  Each V_0 = ΔV / :func:`gas_delivery_factor`
     (isothermal charge, adiabatic discharge), ``precharge_abs`` [Pa, ABSOLUTE] at the gas
     temperature (:func:`accumulator_precharge_abs`), the other pressures gauge at the
-    operating ``ambient`` [Pa abs].  Raises :class:`SizingError` when the gas can deliver
-    nothing in the range (e.g. the pre-charge above the range).
+    operating ``ambient`` [Pa abs].
+
+    Parameters
+    ----------
+    precharge_abs : float
+        Pre-charge p_0 at the gas temperature [Pa, absolute].
+    working : float
+        Working pressure p_1 [Pa, gauge].
+    relief_setting : float
+        Relief valve cracking pressure [Pa, gauge].
+    ambient : float
+        Operating ambient pressure [Pa, absolute].
+    area : float
+        Effective piston area A [m²].
+    max_step : float
+        Largest position step x_st [m].
+    omega_n : float
+        Natural frequency of the reference response ω_n [rad/s] (4.1).
+    pump_flow : float
+        Pump delivery [m³/s].
+    load_force : float
+        Load force F_L [N].
+    area_ratio_ : float
+        Reservoir area ratio A_S/A_T [-] (3.38).
+    hold_time : float, optional
+        Time the accumulator must hold the load after a pump loss [s]; None: no hold (b).
+    valve_leakage, pilot_leakage : float
+        K_vin, K_pilot [m³/(s·√Pa)] (:func:`hold_leakage_flow`).
+    pump_leakage, valve_laminar_leakage : float
+        K_leak, K_lam [m³/(s·Pa)] (:func:`hold_leakage_flow`).
+    edge_coefficient : float
+        K_edge of an open metering edge [m³/(s·√Pa)] (:func:`hold_pressure`).
+
+    Returns
+    -------
+    AccumulatorSizing
+        The volumes [m³], the hold pressure [Pa, gauge] and the hold leakage [m³/s].
+
+    Raises
+    ------
+    SizingError
+        When the gas can deliver nothing in the range (e.g. the pre-charge above the range).
     """
     da = motion_deficit_volume(area, max_step, omega_n, pump_flow)
     va = 0.0
