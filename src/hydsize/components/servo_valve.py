@@ -64,13 +64,34 @@ LEAKAGE_REFERENCE_RANGE = (28.8e-6, 50.6e-6, "a mineral test oil of ISO VG 32 or
 
 
 def catalog_flow_coefficient(rated_flow: float, rated_pressure_drop: float) -> float:
-    """Catalogue valve coefficient K_v,cat = Q_n / √Δp_n [m³/(s·√Pa)] (docs/model.md §2).
+    """Return the catalogue valve coefficient K_v,cat = Q_n / √Δp_n [m³/(s·√Pa)] (docs/model.md §2).
 
     ``rated_flow`` Q_n [m³/s] at the rated **total** drop ``rated_pressure_drop`` Δp_n [Pa]
     (both metering edges together): Moog rates its servo valves at 1000 psi = 68.95 bar total
     (500 psi per metering land), and thesis Table 4.3 follows from it, 10 gpm → 2.40e-7
     (docs/model.md §2 item 7).
 
+    Parameters
+    ----------
+    rated_flow : float
+        Catalogue rated flow Q_n [m³/s].
+    rated_pressure_drop : float
+        Rated **total** valve drop Δp_n [Pa] (a pressure difference).
+
+    Returns
+    -------
+    float
+        K_v,cat [m³/(s·√Pa)].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, Table 4.3.
+    Moog, "Electrohydraulic Valves… A Technical Look", General Terminology (the rating drop
+    as the sum over the control orifices; docs/catalog-sources.md §4).
+
+    Examples
+    --------
     >>> f"{catalog_flow_coefficient(10 * 6.309e-5, 1000 * 6894.757):.3g}"
     '2.4e-07'
     """
@@ -78,10 +99,20 @@ def catalog_flow_coefficient(rated_flow: float, rated_pressure_drop: float) -> f
 
 
 def edge_flow_coefficient(kv_catalog: float) -> float:
-    """Per-metering-edge coefficient K_edge = √2 · K_v,cat [m³/(s·√Pa)] (docs/model.md §2 item 1).
+    """Return the per-metering-edge coefficient K_edge = √2 · K_v,cat [m³/(s·√Pa)] (docs/model.md §2 item 1).
 
     A 4-way valve at rated flow drops Δp_n/2 on each of its two active edges, so one edge's
     law q = K_edge·u·√Δp_edge passes Q_n at Δp_n/2: K_edge = Q_n/√(Δp_n/2) = √2·K_v,cat.
+
+    Parameters
+    ----------
+    kv_catalog : float
+        Catalogue valve coefficient K_v,cat [m³/(s·√Pa)], rated at the total drop.
+
+    Returns
+    -------
+    float
+        K_edge [m³/(s·√Pa)].
     """
     return math.sqrt(2.0) * kv_catalog
 
@@ -154,6 +185,7 @@ class ServoValveParameters:
         plausible=LEAKAGE_REFERENCE_RANGE)
 
     def __post_init__(self) -> None:
+        """Check every parameter's range and choice."""
         check_range(self, "rated_flow", low=0.0, high=1.0)
         check_range(self, "natural_frequency", low=0.0, high=1e5)
         check_range(self, "rated_pressure_drop", low=0.0, high=1e9)
@@ -178,8 +210,10 @@ class ServoValveParameters:
         return edge_flow_coefficient(self.catalog_flow_coefficient)
 
     def edge_coefficients(self, viscosity: float) -> EdgeCoefficients:
-        """The coefficients of the A edges (P→A, A→T) and the B edges (P→B, B→T) in a fluid
-        of kinematic viscosity ``viscosity`` [m²/s], split by the flow ratio r:
+        """Return the coefficients of the A edges and the B edges, split by the flow ratio r.
+
+        The A edges are P→A, A→T and the B edges P→B, B→T, in a fluid of kinematic viscosity
+        ``viscosity`` [m²/s]:
 
             K_edge,A = K_edge,              K_edge,B = K_edge / r,
             K_vin,A  = 2r/(1+r) K_vin,      K_vin,B  = 2/(1+r) K_vin,
@@ -187,6 +221,16 @@ class ServoValveParameters:
 
         the leakage's total (A + B) that of the symmetric valve and K_vin, K_lam from
         :meth:`leakage_coefficients` (one of the two is 0, by ``internal_leakage_law``).
+
+        Parameters
+        ----------
+        viscosity : float
+            Kinematic viscosity of the fluid ν [m²/s].
+
+        Returns
+        -------
+        EdgeCoefficients
+            K_edge, K_vin [m³/(s·√Pa)] and K_lam [m³/(s·Pa)] of the A and B edges.
         """
         r = self.flow_ratio
         split_a, split_b = 2.0 * r / (1.0 + r), 2.0 / (1.0 + r)
@@ -196,9 +240,25 @@ class ServoValveParameters:
                                 split_a * k_lam, split_b * k_lam)
 
     def leakage_coefficients(self, viscosity: float) -> tuple[float, float]:
-        """(orifice K_vin [m³/(s·√Pa)], laminar K_lam [m³/(s·Pa)]) of each edge's internal
-        leakage in a fluid of kinematic viscosity ``viscosity`` [m²/s]; the law not chosen
-        is 0.  K_lam = K_vin/√Δp_test · ν_ref/ν (laminar clearance flow)."""
+        """Return (orifice K_vin [m³/(s·√Pa)], laminar K_lam [m³/(s·Pa)]) of each edge's internal leakage.
+
+        In a fluid of kinematic viscosity ``viscosity`` [m²/s]; the law not chosen is 0.
+        K_lam = K_vin/√Δp_test · ν_ref/ν (laminar clearance flow).
+
+        Parameters
+        ----------
+        viscosity : float
+            Kinematic viscosity of the fluid ν [m²/s].
+
+        Returns
+        -------
+        tuple of float
+            (K_vin [m³/(s·√Pa)], K_lam [m³/(s·Pa)]).
+
+        References
+        ----------
+        Merritt, H. E., *Hydraulic Control Systems*, Wiley, 1967, ch. 5 (laminar leakage through the radial clearance of the lands).
+        """
         if self.internal_leakage_law == LEAKAGE_LAMINAR:
             return 0.0, laminar_edge_coefficient(self.internal_leakage_coefficient,
                                                  self.leakage_test_pressure,
@@ -206,23 +266,61 @@ class ServoValveParameters:
         return self.internal_leakage_coefficient, 0.0
 
     def internal_leakage(self, pressure_drop: float, viscosity: float) -> float:
-        """Internal leakage of one edge [m³/s] at ``pressure_drop`` Δp [Pa] ≥ 0 (no
-        regularisation; for hand calculations and the sizing)."""
+        """Return the internal leakage of one edge [m³/s] at ``pressure_drop`` Δp [Pa] ≥ 0.
+
+        No regularisation; for hand calculations and the sizing.
+
+        Parameters
+        ----------
+        pressure_drop : float
+            Drop across the edge Δp [Pa] (a pressure difference, ≥ 0).
+        viscosity : float
+            Kinematic viscosity of the fluid ν [m²/s].
+
+        Returns
+        -------
+        float
+            Leakage [m³/s].
+        """
         k_ori, k_lam = self.leakage_coefficients(viscosity)
         return k_ori * math.sqrt(pressure_drop) + k_lam * pressure_drop
 
 
 def laminar_edge_coefficient(orifice_coefficient: float, test_pressure: float,
                              reference_viscosity: float, viscosity: float) -> float:
-    """Laminar leakage coefficient K_lam [m³/(s·Pa)] of one edge whose leakage was rated as
-    the orifice coefficient K_vin [m³/(s·√Pa)] at ``test_pressure`` Δp_test [Pa] in a fluid
-    of ``reference_viscosity`` ν_ref [m²/s], at ``viscosity`` ν [m²/s]:
+    """Return the laminar leakage coefficient K_lam [m³/(s·Pa)] of one edge.
+
+    The edge's leakage was rated as the orifice coefficient K_vin [m³/(s·√Pa)] at
+    ``test_pressure`` Δp_test [Pa] in a fluid of ``reference_viscosity`` ν_ref [m²/s]; at
+    ``viscosity`` ν [m²/s]:
 
         K_lam = K_vin / √Δp_test · ν_ref / ν,
 
     so that K_lam Δp_test = K_vin √Δp_test at the test (issue 19; laminar clearance flow,
     Merritt 1967 ch. 5).
 
+    Parameters
+    ----------
+    orifice_coefficient : float
+        Rated leakage as an orifice coefficient K_vin [m³/(s·√Pa)].
+    test_pressure : float
+        Pressure drop of the rating Δp_test [Pa] (a pressure difference).
+    reference_viscosity : float
+        Kinematic viscosity of the test fluid ν_ref [m²/s].
+    viscosity : float
+        Kinematic viscosity of the fluid ν [m²/s].
+
+    Returns
+    -------
+    float
+        K_lam [m³/(s·Pa)].
+
+    References
+    ----------
+    Merritt, H. E., *Hydraulic Control Systems*, Wiley, 1967, ch. 5.
+
+    Examples
+    --------
     >>> round(laminar_edge_coefficient(3.63e-9, 21e6, 46e-6, 46e-6) * 21e6 * 6e4, 2)  # L/min
     1.0
     """
@@ -233,13 +331,50 @@ def laminar_edge_coefficient(orifice_coefficient: float, test_pressure: float,
 @kernel
 def spool_acceleration(command: float, spool_signal: float, spool_rate: float,
                        omega: float, damping_ratio: float) -> float:
-    """d²U_c/dt² [V/s²] of the 2nd-order spool (3.7) driven by ``command`` U_n [V]."""
+    """Return d²U_c/dt² [V/s²] of the 2nd-order spool (3.7) driven by ``command`` U_n [V].
+
+    Parameters
+    ----------
+    command : float
+        Command signal U_n [V].
+    spool_signal : float
+        Spool position as a signal U_c [V].
+    spool_rate : float
+        dU_c/dt [V/s].
+    omega : float
+        Spool natural frequency ω_nv [rad/s].
+    damping_ratio : float
+        Spool damping ratio ξ [-].
+
+    Returns
+    -------
+    float
+        d²U_c/dt² [V/s²].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.7).
+    """
     return omega * omega * (command - spool_signal) - 2.0 * damping_ratio * omega * spool_rate
 
 
 @kernel
 def opening(spool_signal: float, nominal_signal: float) -> float:
-    """Normalised opening u = clip(U_c / U_nom, −1, 1) [-]."""
+    """Return the normalised opening u = clip(U_c / U_nom, −1, 1) [-].
+
+    Parameters
+    ----------
+    spool_signal : float
+        Spool position as a signal U_c [V].
+    nominal_signal : float
+        Nominal signal U_nom [V] (full opening).
+
+    Returns
+    -------
+    float
+        u [-] in [−1, 1].
+    """
     u = spool_signal / nominal_signal
     if u > 1.0:
         return 1.0
@@ -252,13 +387,35 @@ def opening(spool_signal: float, nominal_signal: float) -> float:
 def edge_flows(u: float, p_s: float, p_t: float, p_a: float, p_b: float, k_edge: float,
                k_leak: float, k_laminar: float,
                p_tr: float) -> tuple[float, float, float, float]:
-    """The four metering-edge flows (q_PA, q_AT, q_PB, q_BT) [m³/s] (3.8), (3.9), docs/model.md §3.2.
+    """Return the four metering-edge flows (q_PA, q_AT, q_PB, q_BT) [m³/s] (3.8), (3.9), docs/model.md §3.2.
 
-    Parameters: opening ``u`` [-]; pressures [Pa gauge]; ``k_edge`` K_edge and ``k_leak``
-    the orifice-law leakage K_vin [m³/(s·√Pa)]; ``k_laminar`` the laminar leakage
-    [m³/(s·Pa)] (:meth:`ServoValveParameters.leakage_coefficients`: one of the two is 0);
-    ``p_tr`` the orifice transition pressure [Pa] (§3.8).  A symmetric spool: equal A and
-    B edges of :func:`edge_flows_split`.
+    A symmetric spool: equal A and B edges of :func:`edge_flows_split`.
+
+    Parameters
+    ----------
+    u : float
+        Opening [-].
+    p_s, p_t, p_a, p_b : float
+        Supply, return and chamber pressures [Pa, gauge].
+    k_edge : float
+        K_edge [m³/(s·√Pa)].
+    k_leak : float
+        Orifice-law leakage K_vin [m³/(s·√Pa)].
+    k_laminar : float
+        Laminar leakage [m³/(s·Pa)] (:meth:`ServoValveParameters.leakage_coefficients`: one
+        of ``k_leak``, ``k_laminar`` is 0).
+    p_tr : float
+        Orifice transition pressure [Pa] (§3.8).
+
+    Returns
+    -------
+    tuple of float
+        (q_PA, q_AT, q_PB, q_BT) [m³/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.8), (3.9).
     """
     return edge_flows_split(u, p_s, p_t, p_a, p_b, k_edge, k_edge, k_leak, k_leak,
                             k_laminar, k_laminar, p_tr)
@@ -269,12 +426,37 @@ def edge_flows_split(u: float, p_s: float, p_t: float, p_a: float, p_b: float,
                      k_edge_a: float, k_edge_b: float, k_leak_a: float, k_leak_b: float,
                      k_lam_a: float, k_lam_b: float,
                      p_tr: float) -> tuple[float, float, float, float]:
-    """(q_PA, q_AT, q_PB, q_BT) [m³/s] with the A and B edges' own coefficients (docs/model.md §3.2).
+    """Return (q_PA, q_AT, q_PB, q_BT) [m³/s] with the A and B edges' own coefficients (docs/model.md §3.2).
 
     ``k_edge_a``/``k_leak_a`` [m³/(s·√Pa)] and ``k_lam_a`` [m³/(s·Pa)] for P→A and A→T,
     ``k_edge_b``/``k_leak_b``/``k_lam_b`` for P→B and B→T: a spool matched to a
     differential cylinder (:meth:`ServoValveParameters.edge_coefficients`); equal pairs are
     :func:`edge_flows`.  Each edge: (K_edge u± + K_vin) s(Δp) + K_lam Δp.
+
+    Parameters
+    ----------
+    u : float
+        Opening [-].
+    p_s, p_t, p_a, p_b : float
+        Supply, return and chamber pressures [Pa, gauge].
+    k_edge_a, k_edge_b : float
+        K_edge,A, K_edge,B [m³/(s·√Pa)].
+    k_leak_a, k_leak_b : float
+        Orifice-law leakage K_vin,A, K_vin,B [m³/(s·√Pa)].
+    k_lam_a, k_lam_b : float
+        Laminar leakage K_lam,A, K_lam,B [m³/(s·Pa)].
+    p_tr : float
+        Orifice transition pressure [Pa] (§3.8).
+
+    Returns
+    -------
+    tuple of float
+        (q_PA, q_AT, q_PB, q_BT) [m³/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.8), (3.9).
     """
     up = u if u > 0.0 else 0.0
     um = -u if u < 0.0 else 0.0
@@ -288,7 +470,27 @@ def edge_flows_split(u: float, p_s: float, p_t: float, p_a: float, p_b: float,
 
 @kernel
 def pilot_leakage(p_s: float, p_t: float, k_pilot: float, p_tr: float) -> float:
-    """Pilot leakage S→T q_pilot = K_vin,pilot s(p_S − p_T) [m³/s] (3.10)."""
+    """Return the pilot leakage S→T q_pilot = K_vin,pilot s(p_S − p_T) [m³/s] (3.10).
+
+    Parameters
+    ----------
+    p_s, p_t : float
+        Supply and return pressures [Pa, gauge].
+    k_pilot : float
+        Pilot leakage coefficient K_vin,pilot [m³/(s·√Pa)].
+    p_tr : float
+        Orifice transition pressure [Pa] (§3.8).
+
+    Returns
+    -------
+    float
+        q_pilot [m³/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.10).
+    """
     return k_pilot * regularised_sqrt(p_s - p_t, p_tr)  # Eq. (3.10)
 
 
@@ -296,8 +498,23 @@ def pilot_leakage(p_s: float, p_t: float, k_pilot: float, p_tr: float) -> float:
 
 @kernel
 def opening_slope(spool_signal: float, nominal_signal: float) -> float:
-    """du/dU_c [1/V] of :func:`opening`: 1/U_nom inside the clip, 0 where it holds u at ±1
-    (the forward difference's side at the clip's edges)."""
+    """Return du/dU_c [1/V] of :func:`opening`.
+
+    1/U_nom inside the clip, 0 where it holds u at ±1 (the forward difference's side at the
+    clip's edges).
+
+    Parameters
+    ----------
+    spool_signal : float
+        Spool position as a signal U_c [V].
+    nominal_signal : float
+        Nominal signal U_nom [V].
+
+    Returns
+    -------
+    float
+        du/dU_c [1/V].
+    """
     u = spool_signal / nominal_signal
     if u >= 1.0 or u < -1.0:
         return 0.0
