@@ -1,7 +1,6 @@
-"""Double-rod (symmetric) or differential (single-rod) cylinder with dead volumes, end stops
-and friction (docs/model.md §3.1).
+"""Double-rod (symmetric) or differential (single-rod) cylinder (docs/model.md §3.1).
 
-Position x_c is measured from mid-stroke, positive = extension; the stroke spans −L/2…+L/2.
+The cylinder has dead volumes, end stops and friction.  Position x_c is measured from mid-stroke, positive = extension; the stroke spans −L/2…+L/2.
 Chamber A is on the extension side (oil in A pushes +x): for a differential cylinder it is
 the full-bore (cap) side, A_A = π/4·D², and chamber B the annulus (rod) side,
 A_B = π/4·(D² − d²) = A_A / φ with the area ratio φ = A_A / A_B ≥ 1 (ISO 3320's φ).  A
@@ -79,6 +78,7 @@ class CylinderParameters:
         source="thesis: double-rod CGT3 (φ = 1); a differential part gives its bore and rod")
 
     def __post_init__(self) -> None:
+        """Check every parameter's range and the friction model."""
         check_range(self, "piston_area", low=0.0, high=1.0)
         check_range(self, "stroke", low=0.0, high=20.0)
         check_range(self, "moving_mass", low=0.0, high=1e6)
@@ -100,10 +100,28 @@ class CylinderParameters:
 @kernel
 def chamber_volumes(position: float, area_a: float, area_b: float, stroke: float,
                     dead_volume_a: float, dead_volume_b: float) -> tuple[float, float]:
-    """Chamber volumes (V_A, V_B) [m³] at ``position`` x_c [m] (3.1), (3.2).
+    """Return the chamber volumes (V_A, V_B) [m³] at ``position`` x_c [m] (3.1), (3.2).
 
-    ``area_a``, ``area_b``: the areas A_A, A_B of the two chambers [m²] (equal for a
-    double-rod cylinder); ``stroke`` L [m]; dead volumes V_A0, V_B0 [m³].
+    Parameters
+    ----------
+    position : float
+        Piston position x_c from mid-stroke [m], + extending.
+    area_a, area_b : float
+        The areas A_A, A_B of the two chambers [m²] (equal for a double-rod cylinder).
+    stroke : float
+        Stroke L [m].
+    dead_volume_a, dead_volume_b : float
+        Dead volumes V_A0, V_B0 [m³].
+
+    Returns
+    -------
+    tuple of float
+        (V_A, V_B) [m³].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.1), (3.2).
     """
     v_a = dead_volume_a + area_a * (0.5 * stroke + position)  # Eq. (3.1)
     v_b = dead_volume_b + area_b * (0.5 * stroke - position)  # Eq. (3.2)
@@ -112,18 +130,53 @@ def chamber_volumes(position: float, area_a: float, area_b: float, stroke: float
 
 @kernel
 def viscous_friction_force(velocity: float, coefficient: float) -> float:
-    """Viscous friction F_fr = f_v · v [N] (3.6), opposing ``velocity`` [m/s]."""
+    """Return the viscous friction F_fr = f_v · v [N] (3.6), opposing ``velocity`` [m/s].
+
+    Parameters
+    ----------
+    velocity : float
+        Piston velocity v [m/s].
+    coefficient : float
+        Viscous friction coefficient f_v [N·s/m].
+
+    Returns
+    -------
+    float
+        F_fr [N], the sign of ``velocity``.
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.6).
+    """
     return coefficient * velocity  # Eq. (3.6)
 
 
 @kernel
 def polynomial_friction_force(velocity: float, blend_velocity: float) -> float:
-    """Thesis friction polynomial (Table 3.1, Gonzalez 2012) [N], blended through v = 0.
+    """Return the thesis friction polynomial (Table 3.1, Gonzalez 2012) [N], blended through v = 0.
 
     F⁺(v) = 6.511e4 v³ + 1.298e3 v² + 1.047e3 v + 1.498e3 (advance),
     F⁻(v) = −7.6699e4 v² − 3.049e3 v − 1.542e3 (retract);
     F = w F⁺ + (1 − w) F⁻ with w = (1 + tanh(v / v_s)) / 2 (hydsize's smooth blend, so the
     Coulomb-like jump of ≈ 3 kN at v = 0 becomes a steep but smooth ramp over ±v_s).
+
+    Parameters
+    ----------
+    velocity : float
+        Piston velocity v [m/s].
+    blend_velocity : float
+        Velocity scale of the blend v_s [m/s].
+
+    Returns
+    -------
+    float
+        F [N].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, Table 3.1 (after Gonzalez 2012).
     """
     v = velocity
     f_adv = ((6.511e4 * v + 1.298e3) * v + 1.047e3) * v + 1.498e3
@@ -135,7 +188,24 @@ def polynomial_friction_force(velocity: float, blend_velocity: float) -> float:
 @kernel
 def friction_force(velocity: float, model: float, viscous_coefficient: float,
                    blend_velocity: float) -> float:
-    """Friction force [N] of the selected ``model`` (0 viscous, 1 polynomial)."""
+    """Return the friction force [N] of the selected ``model`` (0 viscous, 1 polynomial).
+
+    Parameters
+    ----------
+    velocity : float
+        Piston velocity v [m/s].
+    model : float
+        0: viscous (3.6); 1: the thesis polynomial (Table 3.1).
+    viscous_coefficient : float
+        f_v [N·s/m].
+    blend_velocity : float
+        v_s of the polynomial's blend [m/s].
+
+    Returns
+    -------
+    float
+        F_fr [N].
+    """
     if model == 1.0:
         return polynomial_friction_force(velocity, blend_velocity)
     return viscous_friction_force(velocity, viscous_coefficient)
@@ -144,13 +214,53 @@ def friction_force(velocity: float, model: float, viscous_coefficient: float,
 @kernel
 def chamber_pressure_rate(bulk_modulus: float, volume: float, net_inflow: float,
                           volume_rate: float) -> float:
-    """Pressure rate dp/dt = β / V · (q_in − dV/dt) [Pa/s] of a fluid node (3.3), (3.4)."""
+    """Return the pressure rate dp/dt = β / V · (q_in − dV/dt) [Pa/s] of a fluid node (3.3), (3.4).
+
+    Parameters
+    ----------
+    bulk_modulus : float
+        Effective bulk modulus β [Pa].
+    volume : float
+        Node volume V [m³].
+    net_inflow : float
+        Net inflow q_in [m³/s].
+    volume_rate : float
+        dV/dt [m³/s].
+
+    Returns
+    -------
+    float
+        dp/dt [Pa/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.3), (3.4).
+    """
     return bulk_modulus / volume * (net_inflow - volume_rate)
 
 
 @kernel
 def hydraulic_force(p_a: float, p_b: float, area_a: float, area_b: float) -> float:
-    """Hydraulic force on the piston p_A A_A − p_B A_B [N], + extending (3.5)."""
+    """Return the hydraulic force on the piston p_A A_A − p_B A_B [N], + extending (3.5).
+
+    Parameters
+    ----------
+    p_a, p_b : float
+        Chamber pressures [Pa, gauge].
+    area_a, area_b : float
+        Chamber areas A_A, A_B [m²].
+
+    Returns
+    -------
+    float
+        Force [N].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.5).
+    """
     return p_a * area_a - p_b * area_b
 
 
@@ -158,7 +268,33 @@ def hydraulic_force(p_a: float, p_b: float, area_a: float, area_b: float) -> flo
 def piston_acceleration(p_a: float, p_b: float, area_a: float, area_b: float,
                         friction: float, load_force: float, stop_force: float,
                         mass: float) -> float:
-    """dv_c/dt [m/s²] from (3.5): (p_A A_A − p_B A_B − F_fr − F_L + F_stop) / M."""
+    """Return dv_c/dt [m/s²] from (3.5): (p_A A_A − p_B A_B − F_fr − F_L + F_stop) / M.
+
+    Parameters
+    ----------
+    p_a, p_b : float
+        Chamber pressures [Pa, gauge].
+    area_a, area_b : float
+        Chamber areas A_A, A_B [m²].
+    friction : float
+        Friction force F_fr [N].
+    load_force : float
+        Load force F_L [N], opposing extension.
+    stop_force : float
+        End-stop force F_stop [N].
+    mass : float
+        Moving mass M [kg].
+
+    Returns
+    -------
+    float
+        dv_c/dt [m/s²].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.5).
+    """
     return (hydraulic_force(p_a, p_b, area_a, area_b) - friction - load_force
             + stop_force) / mass  # Eq. (3.5)
 
@@ -166,11 +302,27 @@ def piston_acceleration(p_a: float, p_b: float, area_a: float, area_b: float,
 @kernel
 def friction_slope(velocity: float, model: float, viscous_coefficient: float,
                    blend_velocity: float) -> float:
-    """dF_fr/dv [N·s/m] of :func:`friction_force`.
+    """Return dF_fr/dv [N·s/m] of :func:`friction_force`.
 
     Viscous: f_v.  Polynomial (Table 3.1, blended): d/dv [w F⁺ + (1 − w) F⁻] =
     w' (F⁺ − F⁻) + w F⁺' + (1 − w) F⁻', with w' = (1 − tanh²(v/v_s)) / (2 v_s),
     F⁺' = 3·6.511e4 v² + 2·1.298e3 v + 1.047e3 and F⁻' = −2·7.6699e4 v − 3.049e3.
+
+    Parameters
+    ----------
+    velocity : float
+        Piston velocity v [m/s].
+    model : float
+        0: viscous; 1: the thesis polynomial.
+    viscous_coefficient : float
+        f_v [N·s/m].
+    blend_velocity : float
+        v_s [m/s].
+
+    Returns
+    -------
+    float
+        dF_fr/dv [N·s/m].
     """
     if model != 1.0:
         return viscous_coefficient
@@ -209,12 +361,19 @@ def chamber_pressures_at_rest(supply_pressure: float, return_pressure: float,
     area_a, area_b : float
         Chamber areas A_A, A_B [m²].
 
+    Returns
+    -------
+    tuple of float
+        (p_A, p_B) [Pa, gauge].
+
     References
     ----------
     Derived by hydsize from the edge law (3.8)–(3.9) and the force balance (3.5); for the
     symmetric cylinder it is the null pressure p_S/2 of a matched, symmetric four-way valve
     (Merritt, *Hydraulic Control Systems*, Wiley, 1967, ch. 5).
 
+    Examples
+    --------
     >>> chamber_pressures_at_rest(70e5, 0.0, 0.0, 1e-3, 1e-3)
     (3500000.0, 3500000.0)
     """
