@@ -77,6 +77,7 @@ class AccumulatorParameters:
                "at the thesis's 75 bar)")
 
     def __post_init__(self) -> None:
+        """Check every parameter's range and choice."""
         check_range(self, "gas_volume", low=0.0, high=10.0)
         check_range(self, "precharge_pressure_abs", low=0.0, high=1e9)
         check_range(self, "charging_temperature", low=0.0, high=1000.0)
@@ -92,18 +93,41 @@ class AccumulatorParameters:
 
     @property
     def precharge_at_gas_temperature(self) -> float:
-        """p_0(T) = p_0 · T/T_0 [Pa, ABSOLUTE]: the empty accumulator's gas at the run's gas
-        temperature (isochoric; HYDAC FPU manual p.44 §4.1)."""
+        """Return p_0(T) = p_0 · T/T_0 [Pa, ABSOLUTE], the empty accumulator's gas at the run's gas temperature.
+
+        Isochoric; HYDAC FPU manual p.44 §4.1.
+        """
         return precharge_at(self.precharge_pressure_abs, self.charging_temperature,
                             self.gas_temperature)
 
 
 def precharge_at(precharge_abs: float, charging_temperature: float,
                  gas_temperature: float) -> float:
-    """Pre-charge p_0(T) [Pa abs] at gas temperature T [K] of a charge p_0 [Pa abs] set at
-    T_0 [K]: p_0 T/T_0 (a sealed gas at constant volume; HYDAC FPU manual p.44 §4.1, in
-    absolute pressure and temperature).
+    """Return the pre-charge p_0(T) [Pa abs] at gas temperature T [K] of a charge p_0 [Pa abs] set at T_0 [K].
 
+    p_0 T/T_0 (a sealed gas at constant volume; HYDAC FPU manual p.44 §4.1, in absolute
+    pressure and temperature).
+
+    Parameters
+    ----------
+    precharge_abs : float
+        Pre-charge p_0 as set at T_0 [Pa, absolute].
+    charging_temperature : float
+        Charging temperature T_0 [K].
+    gas_temperature : float
+        Gas temperature T [K].
+
+    Returns
+    -------
+    float
+        p_0(T) [Pa, absolute].
+
+    References
+    ----------
+    HYDAC, FPU charging unit manual, p. 44, §4.1.
+
+    Examples
+    --------
     >>> round(precharge_at(67.5e5 + 101325.0, 293.15, 233.15) / 1e5 - 1.01325, 2)  # −40 °C
     53.48
     """
@@ -112,9 +136,25 @@ def precharge_at(precharge_abs: float, charging_temperature: float,
 
 def reference_state(precharge_abs: float, gas_volume: float,
                     pressure_abs: float) -> tuple[float, float]:
-    """(p_ref [Pa abs], V_ref [m³]): the gas charged slowly (isothermally) from its
-    pre-charge p_0 [Pa abs] (at the gas temperature) to ``pressure_abs`` [Pa]; the
-    pre-charge itself at or below it (empty accumulator)."""
+    """Return (p_ref [Pa abs], V_ref [m³]), the gas charged slowly (isothermally) to ``pressure_abs``.
+
+    The gas starts from its pre-charge p_0 [Pa abs] (at the gas temperature); at or below the
+    pre-charge the reference state is the pre-charge itself (empty accumulator).
+
+    Parameters
+    ----------
+    precharge_abs : float
+        Pre-charge p_0 at the gas temperature [Pa, absolute].
+    gas_volume : float
+        Gas volume at pre-charge V_0 [m³].
+    pressure_abs : float
+        Pressure of the charge [Pa, absolute].
+
+    Returns
+    -------
+    tuple of float
+        (p_ref [Pa, absolute], V_ref [m³]).
+    """
     if pressure_abs <= precharge_abs:
         return precharge_abs, gas_volume
     return pressure_abs, gas_volume * precharge_abs / pressure_abs
@@ -122,7 +162,7 @@ def reference_state(precharge_abs: float, gas_volume: float,
 
 def delivery_factor(precharge_abs: float, reference_abs: float, high_abs: float,
                     low_abs: float, gamma: float) -> float:
-    """Fluid delivered per unit gas volume V_0 between ``high_abs`` and ``low_abs`` [-].
+    """Return the fluid delivered per unit gas volume V_0 between ``high_abs`` and ``low_abs`` [-].
 
     The one gas law of this module: charged isothermally to p_ref (V_ref = V_0 p_0/p_ref),
     delivering on the adiabat through it, V_g(p) = V_ref (p_ref/p)^{1/γ}, so
@@ -132,6 +172,24 @@ def delivery_factor(precharge_abs: float, reference_abs: float, high_abs: float,
     absolute pressures [Pa]; ``high`` is capped at p_ref and ``low`` floored at p_0 (below
     its pre-charge the accumulator is empty).
 
+    Parameters
+    ----------
+    precharge_abs : float
+        Pre-charge p_0 at the gas temperature [Pa, absolute].
+    reference_abs : float
+        Pressure of the isothermal charge p_ref [Pa, absolute].
+    high_abs, low_abs : float
+        Pressures between which the accumulator delivers [Pa, absolute].
+    gamma : float
+        Polytropic exponent γ [-].
+
+    Returns
+    -------
+    float
+        ΔV / V_0 [-] (0 when the range is empty).
+
+    Examples
+    --------
     >>> round(delivery_factor(68.5e5, 76e5, 76e5, 68.5e5, 1.4), 4)
     0.0694
     """
@@ -146,8 +204,36 @@ def delivery_factor(precharge_abs: float, reference_abs: float, high_abs: float,
 @kernel
 def gas_pressure(fluid_volume: float, gas_volume: float, reference_pressure_abs: float,
                  reference_gas_volume: float, gamma: float, ambient: float) -> float:
-    """Gas pressure p_g [Pa gauge] at fluid volume V_acc [m³] on the adiabat through the
-    reference state (p_ref [Pa abs], V_ref [m³]) (3.12), (3.13), absolute inside."""
+    """Return the gas pressure p_g [Pa gauge] at fluid volume V_acc [m³] on the adiabat (3.12), (3.13).
+
+    The adiabat passes through the reference state (p_ref [Pa abs], V_ref [m³]); absolute
+    pressures inside.
+
+    Parameters
+    ----------
+    fluid_volume : float
+        Fluid volume in the accumulator V_acc [m³].
+    gas_volume : float
+        Gas volume at pre-charge V_0 [m³].
+    reference_pressure_abs : float
+        p_ref [Pa, absolute].
+    reference_gas_volume : float
+        V_ref [m³].
+    gamma : float
+        Polytropic exponent γ [-].
+    ambient : float
+        Ambient pressure p_amb [Pa, absolute].
+
+    Returns
+    -------
+    float
+        p_g [Pa, gauge].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.12), (3.13).
+    """
     vg = gas_volume - fluid_volume  # Eq. (3.13)
     if vg < 1e-6 * gas_volume:
         vg = 1e-6 * gas_volume  # the isentrope diverges at V_g → 0; never reached in practice
@@ -157,7 +243,31 @@ def gas_pressure(fluid_volume: float, gas_volume: float, reference_pressure_abs:
 @kernel
 def gas_stiffness(fluid_volume: float, gas_volume: float, gas_pressure_gauge: float,
                   gamma: float, ambient: float) -> float:
-    """dp_g/dV_acc = γ (p_g + p_amb)/(V_0 − V_acc) [Pa/m³] of the isentrope (3.12)."""
+    """Return dp_g/dV_acc = γ (p_g + p_amb)/(V_0 − V_acc) [Pa/m³] of the isentrope (3.12).
+
+    Parameters
+    ----------
+    fluid_volume : float
+        Fluid volume V_acc [m³].
+    gas_volume : float
+        Gas volume at pre-charge V_0 [m³].
+    gas_pressure_gauge : float
+        Gas pressure p_g [Pa, gauge].
+    gamma : float
+        Polytropic exponent γ [-].
+    ambient : float
+        Ambient pressure p_amb [Pa, absolute].
+
+    Returns
+    -------
+    float
+        k_g [Pa/m³].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.12), (3.15).
+    """
     vg = gas_volume - fluid_volume
     if vg < 1e-6 * gas_volume:
         vg = 1e-6 * gas_volume
@@ -166,9 +276,28 @@ def gas_stiffness(fluid_volume: float, gas_volume: float, gas_pressure_gauge: fl
 
 @kernel
 def accumulator_flow(coefficient_flow: float, fluid_volume: float, empty_volume: float) -> float:
-    """Inlet flow into the accumulator [m³/s] given the orifice flow K·s(p_S − p_g) (3.16).
+    """Return the inlet flow into the accumulator [m³/s] given the orifice flow K·s(p_S − p_g) (3.16).
 
     An outflow (negative) fades to zero as V_acc → 0 (empty accumulator passes no flow).
+
+    Parameters
+    ----------
+    coefficient_flow : float
+        Orifice flow K·s(p_S − p_g) [m³/s], + into the accumulator.
+    fluid_volume : float
+        Fluid volume V_acc [m³].
+    empty_volume : float
+        Fluid volume over which an outflow is ramped to zero [m³].
+
+    Returns
+    -------
+    float
+        q_acc [m³/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.16).
     """
     if coefficient_flow < 0.0:
         return coefficient_flow * smoothstep(fluid_volume / empty_volume)
@@ -178,8 +307,29 @@ def accumulator_flow(coefficient_flow: float, fluid_volume: float, empty_volume:
 @kernel
 def gas_pressure_slope(fluid_volume: float, gas_volume: float, gas_pressure_gauge: float,
                        gamma: float, ambient: float) -> float:
-    """dp_g/dV_acc [Pa/m³] of :func:`gas_pressure`: γ (p_g + p_amb)/V_g (the isentrope's
-    stiffness, :func:`gas_stiffness`), 0 where V_g is held at its floor 1e-6 V_0."""
+    """Return dp_g/dV_acc [Pa/m³] of :func:`gas_pressure`.
+
+    γ (p_g + p_amb)/V_g (the isentrope's stiffness, :func:`gas_stiffness`), 0 where V_g is
+    held at its floor 1e-6 V_0.
+
+    Parameters
+    ----------
+    fluid_volume : float
+        Fluid volume V_acc [m³].
+    gas_volume : float
+        Gas volume at pre-charge V_0 [m³].
+    gas_pressure_gauge : float
+        Gas pressure p_g [Pa, gauge].
+    gamma : float
+        Polytropic exponent γ [-].
+    ambient : float
+        Ambient pressure p_amb [Pa, absolute].
+
+    Returns
+    -------
+    float
+        dp_g/dV_acc [Pa/m³].
+    """
     vg = gas_volume - fluid_volume
     if vg < 1e-6 * gas_volume:
         return 0.0
@@ -189,9 +339,29 @@ def gas_pressure_slope(fluid_volume: float, gas_volume: float, gas_pressure_gaug
 @kernel
 def gas_stiffness_slope(fluid_volume: float, gas_volume: float, gas_pressure_gauge: float,
                         gamma: float, ambient: float) -> float:
-    """dk_g/dV_acc [Pa/m⁶] of :func:`gas_stiffness` k_g = γ (p_g + p_amb)/V_g along the
-    isentrope: γ (γ + 1) (p_g + p_amb)/V_g² (dp_g/dV_acc = k_g, dV_g/dV_acc = −1); 0 at the
-    floor of V_g."""
+    """Return dk_g/dV_acc [Pa/m⁶] of :func:`gas_stiffness` k_g = γ (p_g + p_amb)/V_g.
+
+    Along the isentrope: γ (γ + 1) (p_g + p_amb)/V_g² (dp_g/dV_acc = k_g, dV_g/dV_acc = −1);
+    0 at the floor of V_g.
+
+    Parameters
+    ----------
+    fluid_volume : float
+        Fluid volume V_acc [m³].
+    gas_volume : float
+        Gas volume at pre-charge V_0 [m³].
+    gas_pressure_gauge : float
+        Gas pressure p_g [Pa, gauge].
+    gamma : float
+        Polytropic exponent γ [-].
+    ambient : float
+        Ambient pressure p_amb [Pa, absolute].
+
+    Returns
+    -------
+    float
+        dk_g/dV_acc [Pa/m⁶].
+    """
     vg = gas_volume - fluid_volume
     if vg < 1e-6 * gas_volume:
         return 0.0
@@ -201,9 +371,25 @@ def gas_stiffness_slope(fluid_volume: float, gas_volume: float, gas_pressure_gau
 @kernel
 def accumulator_flow_partials(coefficient_flow: float, fluid_volume: float,
                               empty_volume: float) -> tuple[float, float]:
-    """(∂q_acc/∂q_or [-], ∂q_acc/∂V_acc [1/s]) of :func:`accumulator_flow` for the orifice
-    flow q_or = K s(p_S − p_g): an inflow passes as it is, (1, 0); an outflow is scaled by
-    the empty ramp S(V/V_e), (S(V/V_e), q_or S'(V/V_e)/V_e)."""
+    """Return (∂q_acc/∂q_or [-], ∂q_acc/∂V_acc [1/s]) of :func:`accumulator_flow`.
+
+    For the orifice flow q_or = K s(p_S − p_g): an inflow passes as it is, (1, 0); an
+    outflow is scaled by the empty ramp S(V/V_e), (S(V/V_e), q_or S'(V/V_e)/V_e).
+
+    Parameters
+    ----------
+    coefficient_flow : float
+        Orifice flow q_or [m³/s].
+    fluid_volume : float
+        Fluid volume V_acc [m³].
+    empty_volume : float
+        Ramp volume V_e [m³].
+
+    Returns
+    -------
+    tuple of float
+        (∂q_acc/∂q_or [-], ∂q_acc/∂V_acc [1/s]).
+    """
     if coefficient_flow < 0.0:
         r = fluid_volume / empty_volume
         return smoothstep(r), coefficient_flow * smoothstep_slope(r) / empty_volume
@@ -211,10 +397,24 @@ def accumulator_flow_partials(coefficient_flow: float, fluid_volume: float,
 
 
 def fluid_volume_at(pressure: float, p: AccumulatorParameters, ambient: float) -> float:
-    """Fluid volume V_acc [m³] after a slow (isothermal) charge to gauge ``pressure`` [Pa]
-    at the ambient ``ambient`` [Pa abs] (the reference state of :func:`reference_state`).
+    """Return the fluid volume V_acc [m³] after a slow (isothermal) charge to gauge ``pressure`` [Pa].
 
+    At the ambient ``ambient`` [Pa abs] (the reference state of :func:`reference_state`).
     Zero at or below the pre-charge (empty).
+
+    Parameters
+    ----------
+    pressure : float
+        Charge pressure [Pa, gauge].
+    p : AccumulatorParameters
+        The accumulator.
+    ambient : float
+        Ambient pressure [Pa, absolute].
+
+    Returns
+    -------
+    float
+        V_acc [m³].
     """
     _, v_ref = reference_state(p.precharge_at_gas_temperature, p.gas_volume,
                                pressure + ambient)
