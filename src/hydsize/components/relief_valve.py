@@ -125,6 +125,7 @@ class ReliefValveParameters:
                "drains to T (issue 19); the thesis's (3.26) vents it")
 
     def __post_init__(self) -> None:
+        """Check every parameter's range and choice."""
         check_range(self, "cracking_pressure", low=0.0, high=1e9)
         check_range(self, "inlet_orifice_area", low=0.0, high=1.0)
         check_range(self, "poppet_mass", low=0.0, high=100.0)
@@ -166,8 +167,31 @@ def _clamped_opening(opening: float, seat_diameter: float, cone_angle: float) ->
 @kernel
 def poppet_area(opening: float, seat_diameter: float, cone_angle: float,
                 area_law: float) -> float:
-    """Pressurised poppet area A_p [m²] at ``opening`` x [m]: the seat area π d²/4
-    (``area_law`` 0, "seat") or (3.27) (``area_law`` 1, "thesis")."""
+    """Return the pressurised poppet area A_p [m²] at ``opening`` x [m].
+
+    The seat area π d²/4 (``area_law`` 0, "seat") or (3.27) (``area_law`` 1, "thesis").
+
+    Parameters
+    ----------
+    opening : float
+        Poppet opening x [m] (0: seated).
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+    area_law : float
+        0: "seat"; 1: "thesis" (3.27).
+
+    Returns
+    -------
+    float
+        A_p [m²].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.27).
+    """
     if area_law == AREA_SEAT:
         return 0.25 * math.pi * seat_diameter * seat_diameter
     x = _clamped_opening(opening, seat_diameter, cone_angle)
@@ -178,12 +202,31 @@ def poppet_area(opening: float, seat_diameter: float, cone_angle: float,
 
 @kernel
 def throttle_area(opening: float, seat_diameter: float, cone_angle: float) -> float:
-    """Flow area A_t [m²] of the conical seat at ``opening`` x [m] (3.29); 0 when seated.
+    """Return the flow area A_t [m²] of the conical seat at ``opening`` x [m] (3.29); 0 when seated.
 
     (3.29) is a quadratic in x whose maximum π d²/(4 cos(α/2)) lies at x* = d/sin α, where
     the gap's inner edge reaches the axis; beyond x* the formula would shrink again, which
     is not physical, so the opening is clamped at x* (hydsize; smooth, since dA_t/dx = 0
     there).
+
+    Parameters
+    ----------
+    opening : float
+        Poppet opening x [m] (0: seated).
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+
+    Returns
+    -------
+    float
+        A_t [m²].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.29).
     """
     x = _clamped_opening(opening, seat_diameter, cone_angle)
     half = 0.5 * cone_angle
@@ -193,9 +236,29 @@ def throttle_area(opening: float, seat_diameter: float, cone_angle: float) -> fl
 @kernel
 def jet_force_factor(opening: float, seat_diameter: float, cone_angle: float,
                      discharge_coefficient: float) -> float:
-    """F_jet / Δp = 2 c_d c_v A_t cos(α/2) [m²] with c_v = 1 (Vacca & Franzoni 2021 §3.8.1).
+    """Return F_jet / Δp = 2 c_d c_v A_t cos(α/2) [m²] with c_v = 1 (Vacca & Franzoni 2021 §3.8.1).
 
     The steady flow force [N], closing the poppet, is this times the seat drop p_rv − p_T.
+
+    Parameters
+    ----------
+    opening : float
+        Poppet opening x [m] (0: seated).
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+    discharge_coefficient : float
+        Discharge coefficient c_d of the jet [-] (κ c_d: :func:`jet_discharge_coefficient`).
+
+    Returns
+    -------
+    float
+        F_jet / Δp [m²].
+
+    References
+    ----------
+    Vacca, A.; Franzoni, G., *Hydraulic Fluid Power*, Wiley, 2021, §3.8.1.
     """
     return (2.0 * discharge_coefficient * throttle_area(opening, seat_diameter, cone_angle)
             * math.cos(0.5 * cone_angle))
@@ -207,12 +270,55 @@ def poppet_acceleration(p_rv: float, p_t: float, back_pressure: float, opening: 
                         area_law: float, jet_factor: float, stiffness: float,
                         precompression: float, damping: float, seat_force: float,
                         mass: float) -> float:
-    """ẍ_rv [m/s²] from (3.26), ``seat_force`` the seat contact force [N] (≥ 0 opens).
+    """Return ẍ_rv [m/s²] from (3.26), ``seat_force`` the seat contact force [N] (≥ 0 opens).
 
     ``back_pressure`` [Pa gauge] acts on the back of the poppet over A_p: p_T when the spring
     chamber drains to the outlet (``spring_chamber`` "tank"), 0 when vented, as (3.26).
     ``jet_factor`` [m²] is :func:`jet_force_factor` (0 without the flow force); the flow
     force is ``jet_factor``·(p_rv − p_T), closing.
+
+    Parameters
+    ----------
+    p_rv : float
+        Valve chamber pressure [Pa, gauge].
+    p_t : float
+        Outlet (reservoir) pressure p_T [Pa, gauge].
+    back_pressure : float
+        Pressure on the back of the poppet [Pa, gauge].
+    opening : float
+        Poppet opening x [m].
+    velocity : float
+        Poppet velocity ẋ [m/s].
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+    area_law : float
+        0: "seat"; 1: "thesis" (3.27).
+    jet_factor : float
+        :func:`jet_force_factor` [m²].
+    stiffness : float
+        Spring rate k [N/m].
+    precompression : float
+        Spring precompression x_0 [m].
+    damping : float
+        Damping coefficient B [N·s/m].
+    seat_force : float
+        Seat contact force F_seat [N].
+    mass : float
+        Poppet mass M [kg].
+
+    Returns
+    -------
+    float
+        ẍ [m/s²].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.26).
+    Bosch Rexroth, DBD pressure relief valve, RD 25710 (2016-07), p. 9 ("the system
+    pressure increases by the counter pressure in the discharge line (port T)").
     """
     f = ((p_rv - back_pressure) * poppet_area(opening, seat_diameter, cone_angle, area_law)
          - jet_factor * (p_rv - p_t)
@@ -224,8 +330,10 @@ def poppet_acceleration(p_rv: float, p_t: float, back_pressure: float, opening: 
 
 @kernel
 def _clamped_opening_slope(opening: float, seat_diameter: float, cone_angle: float) -> float:
-    """d/dx of :func:`_clamped_opening`: 1 on [0, x*), 0 where it is held (the forward
-    difference's side at both ends)."""
+    """Return d/dx of :func:`_clamped_opening`.
+
+    1 on [0, x*), 0 where it is held (the forward difference's side at both ends).
+    """
     if opening < 0.0 or opening >= seat_diameter / math.sin(cone_angle):
         return 0.0
     return 1.0
@@ -234,8 +342,27 @@ def _clamped_opening_slope(opening: float, seat_diameter: float, cone_angle: flo
 @kernel
 def poppet_area_slope(opening: float, seat_diameter: float, cone_angle: float,
                       area_law: float) -> float:
-    """dA_p/dx [m] of :func:`poppet_area`: 0 for the seat area; from (3.27),
-    −π (d − 2 x sin(α/2) cos(α/2)) sin(α/2) cos(α/2) while the opening is not clamped."""
+    """Return dA_p/dx [m] of :func:`poppet_area`.
+
+    0 for the seat area; from (3.27), −π (d − 2 x sin(α/2) cos(α/2)) sin(α/2) cos(α/2) while
+    the opening is not clamped.
+
+    Parameters
+    ----------
+    opening : float
+        Poppet opening x [m] (0: seated).
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+    area_law : float
+        0: "seat"; 1: "thesis" (3.27).
+
+    Returns
+    -------
+    float
+        dA_p/dx [m].
+    """
     if area_law == AREA_SEAT:
         return 0.0
     c = _clamped_opening_slope(opening, seat_diameter, cone_angle)
@@ -249,8 +376,25 @@ def poppet_area_slope(opening: float, seat_diameter: float, cone_angle: float,
 
 @kernel
 def throttle_area_slope(opening: float, seat_diameter: float, cone_angle: float) -> float:
-    """dA_t/dx [m] of :func:`throttle_area` (3.29): π sin(α/2) (d − 2 x sin(α/2) cos(α/2))
-    on [0, x*), 0 seated or beyond x* (where it is 0 anyway: the maximum of (3.29))."""
+    """Return dA_t/dx [m] of :func:`throttle_area` (3.29).
+
+    π sin(α/2) (d − 2 x sin(α/2) cos(α/2)) on [0, x*), 0 seated or beyond x* (where it is 0
+    anyway: the maximum of (3.29)).
+
+    Parameters
+    ----------
+    opening : float
+        Poppet opening x [m] (0: seated).
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+
+    Returns
+    -------
+    float
+        dA_t/dx [m].
+    """
     c = _clamped_opening_slope(opening, seat_diameter, cone_angle)
     if c == 0.0:
         return 0.0
@@ -262,7 +406,24 @@ def throttle_area_slope(opening: float, seat_diameter: float, cone_angle: float)
 @kernel
 def jet_force_factor_slope(opening: float, seat_diameter: float, cone_angle: float,
                            discharge_coefficient: float) -> float:
-    """d/dx [m] of :func:`jet_force_factor`: 2 c_d A_t'(x) cos(α/2)."""
+    """Return d/dx [m] of :func:`jet_force_factor`: 2 c_d A_t'(x) cos(α/2).
+
+    Parameters
+    ----------
+    opening : float
+        Poppet opening x [m] (0: seated).
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+    discharge_coefficient : float
+        Discharge coefficient of the jet [-].
+
+    Returns
+    -------
+    float
+        d(F_jet/Δp)/dx [m].
+    """
     return (2.0 * discharge_coefficient * throttle_area_slope(opening, seat_diameter, cone_angle)
             * math.cos(0.5 * cone_angle))
 
@@ -273,8 +434,9 @@ def poppet_acceleration_partials(p_rv: float, p_t: float, back_pressure: float, 
                                  jet_factor: float, jet_factor_slope: float, stiffness: float,
                                  damping: float, mass: float
                                  ) -> tuple[float, float, float, float, float]:
-    """Partial derivatives of :func:`poppet_acceleration` (3.26), M ẍ = (p_rv − p_b) A_p(x)
-    − j(x) (p_rv − p_T) − k (x + x_0) − B ẋ + F_seat.
+    """Return the partial derivatives of :func:`poppet_acceleration` (3.26).
+
+    M ẍ = (p_rv − p_b) A_p(x) − j(x) (p_rv − p_T) − k (x + x_0) − B ẋ + F_seat.
 
     Returns (∂/∂p_rv, ∂/∂p_T, ∂/∂p_b, ∂/∂x, ∂/∂ẋ) [1/(kg·…)]: (A_p − j)/M, j/M (the jet's
     drop; the back pressure p_b is a separate argument), −A_p/M,
@@ -293,7 +455,20 @@ def poppet_acceleration_partials(p_rv: float, p_t: float, back_pressure: float, 
 # --- static characteristic (closed form) -------------------------------------------------
 
 def jet_discharge_coefficient(rv: ReliefValveParameters, discharge_coefficient: float) -> float:
-    """The c_d of the jet force, κ c_d, or 0 with the flow force off [-]."""
+    """Return the c_d of the jet force, κ c_d, or 0 with the flow force off [-].
+
+    Parameters
+    ----------
+    rv : ReliefValveParameters
+        The valve.
+    discharge_coefficient : float
+        Orifice discharge coefficient c_d [-].
+
+    Returns
+    -------
+    float
+        κ c_d [-], or 0.
+    """
     return rv.flow_force_coefficient * discharge_coefficient if rv.flow_force == 1.0 else 0.0
 
 
@@ -306,13 +481,41 @@ def _jet(rv: ReliefValveParameters, x: float, discharge_coefficient: float) -> f
 
 def static_state(rv: ReliefValveParameters, opening: float, discharge_coefficient: float,
                  density: float, back_pressure: float = 0.0) -> tuple[float, float]:
-    """(p_rv [Pa gauge], Q [m³/s]) of the poppet held open at ``opening`` x > 0 [m].
+    """Return (p_rv [Pa gauge], Q [m³/s]) of the poppet held open at ``opening`` x > 0 [m].
 
     Closed-form force balance of (3.26) at rest, p_rv A_p(x) − F_jet − c p_T A_p(x) =
     k (x + x_0), with F_jet = j(x)(p_rv − p_T) and c = 1 when the spring chamber drains to the
     outlet (``spring_chamber`` "tank"), else 0:
     p_rv = (k (x + x_0) − j p_T + c p_T A_p) / (A_p(x) − j); the flow is (3.30),
     Q = c_d A_t(x) √(2 (p_rv − p_T)/ρ).  ``back_pressure`` p_T [Pa gauge].
+
+    Parameters
+    ----------
+    rv : ReliefValveParameters
+        The valve.
+    opening : float
+        Poppet opening x > 0 [m].
+    discharge_coefficient : float
+        Orifice discharge coefficient c_d [-].
+    density : float
+        Fluid density ρ [kg/m³].
+    back_pressure : float
+        Outlet pressure p_T [Pa, gauge].
+
+    Returns
+    -------
+    tuple of float
+        (p_rv [Pa, gauge], Q [m³/s]).
+
+    Raises
+    ------
+    ParameterError
+        When the flow force exceeds the pressure force at that opening.
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.26), (3.30).
     """
     ap = float(poppet_area(opening, rv.seat_diameter, rv.cone_angle, rv.area_law))
     j = _jet(rv, opening, discharge_coefficient)
@@ -329,7 +532,31 @@ def static_state(rv: ReliefValveParameters, opening: float, discharge_coefficien
 
 def static_opening(rv: ReliefValveParameters, flow: float, discharge_coefficient: float,
                    density: float, back_pressure: float = 0.0) -> float:
-    """Poppet opening x [m] at which the valve passes ``flow`` Q > 0 [m³/s] at rest."""
+    """Return the poppet opening x [m] at which the valve passes ``flow`` Q > 0 [m³/s] at rest.
+
+    Parameters
+    ----------
+    rv : ReliefValveParameters
+        The valve.
+    flow : float
+        Flow Q > 0 [m³/s].
+    discharge_coefficient : float
+        Orifice discharge coefficient c_d [-].
+    density : float
+        Fluid density ρ [kg/m³].
+    back_pressure : float
+        Outlet pressure p_T [Pa, gauge].
+
+    Returns
+    -------
+    float
+        x [m].
+
+    Raises
+    ------
+    ParameterError
+        When no static opening passes ``flow``.
+    """
     from hydsize.roots import brentq  # scipy's brentq step for step, without scipy's import
 
     def resid(x: float) -> float:
@@ -358,11 +585,34 @@ def static_opening(rv: ReliefValveParameters, flow: float, discharge_coefficient
 
 def static_pressure(rv: ReliefValveParameters, flow: float, discharge_coefficient: float,
                     density: float, back_pressure: float = 0.0) -> float:
-    """Inlet pressure [Pa gauge] of the valve passing ``flow`` [m³/s] at rest: the p–Q curve.
+    """Return the inlet pressure [Pa gauge] of the valve passing ``flow`` [m³/s] at rest: the p–Q curve.
 
     p_inlet = p_rv + ρ/2 (Q / (c_d A_ori))² (3.28) with p_rv from :func:`static_state`; the
     cracking pressure at Q = 0 (plus ``back_pressure`` when the spring chamber drains to the
     outlet).
+
+    Parameters
+    ----------
+    rv : ReliefValveParameters
+        The valve.
+    flow : float
+        Flow Q [m³/s].
+    discharge_coefficient : float
+        Orifice discharge coefficient c_d [-].
+    density : float
+        Fluid density ρ [kg/m³].
+    back_pressure : float
+        Outlet pressure p_T [Pa, gauge].
+
+    Returns
+    -------
+    float
+        p_inlet [Pa, gauge].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.26), (3.28), (3.30).
     """
     if flow <= 0.0:
         return rv.cracking_pressure + rv.spring_chamber * back_pressure
