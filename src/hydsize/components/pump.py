@@ -1,5 +1,6 @@
-"""Fixed- or variable-displacement pump with leakage and suction / delivery chambers
-(docs/model.md §3.4).
+"""Fixed- or variable-displacement pump (docs/model.md §3.4).
+
+The pump has internal leakage and suction / delivery chambers:
 
     q_suction = c_d A_S √(2/ρ) s(p_T − p_in)      (reservoir → suction chamber)
     q_out     = c_d A_O √(2/ρ) s(p_out − p_S)     (delivery chamber → node S)
@@ -110,6 +111,7 @@ class PumpParameters:
                "matching dV/dt term); the thesis form is an option")
 
     def __post_init__(self) -> None:
+        """Check every parameter's range and choice."""
         check_range(self, "displacement", low=0.0, high=1e-2)
         check_range(self, "speed", low=0.0, high=1e3)
         check_range(self, "suction_port_area", low=0.0, high=1.0)
@@ -128,7 +130,20 @@ class PumpParameters:
 
 @kernel
 def speed_factor(time: float, ramp_time: float) -> float:
-    """Fraction of full speed at ``time`` [s] of a start-up ramp of ``ramp_time`` [s] (0: none)."""
+    """Return the fraction of full speed at ``time`` [s] of a start-up ramp of ``ramp_time`` [s] (0: none).
+
+    Parameters
+    ----------
+    time : float
+        Time t [s].
+    ramp_time : float
+        Duration of the start-up ramp [s]; ≤ 0: no ramp.
+
+    Returns
+    -------
+    float
+        Fraction of full speed [-] in [0, 1].
+    """
     if ramp_time <= 0.0:
         return 1.0
     return smoothstep(time / ramp_time)
@@ -136,19 +151,75 @@ def speed_factor(time: float, ramp_time: float) -> float:
 
 @kernel
 def geometric_flow(displacement: float, speed: float) -> float:
-    """Geometric delivery D · n [m³/s] (3.17)."""
+    """Return the geometric delivery D · n [m³/s] (3.17).
+
+    Parameters
+    ----------
+    displacement : float
+        Displacement D [m³/rev].
+    speed : float
+        Shaft speed n [rev/s].
+
+    Returns
+    -------
+    float
+        D · n [m³/s].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.17).
+    """
     return displacement * speed
 
 
 @kernel
 def leakage_flow(coefficient: float, p_out: float, p_in: float) -> float:
-    """Internal leakage K_leak (p_out − p_in) [m³/s] (3.22)."""
+    """Return the internal leakage K_leak (p_out − p_in) [m³/s] (3.22).
+
+    Parameters
+    ----------
+    coefficient : float
+        Leakage coefficient K_leak [m³/(s·Pa)] at the fluid's viscosity.
+    p_out, p_in : float
+        Delivery and suction chamber pressures [Pa, gauge].
+
+    Returns
+    -------
+    float
+        q_leak [m³/s], delivery → suction.
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eq. (3.22).
+    """
     return coefficient * (p_out - p_in)  # Eq. (3.22)
 
 
 @kernel
 def ripple_factor(time: float, speed: float, amplitude: float) -> float:
-    """a sin(2π n t) [-], the relative chamber-volume variation of (3.19)–(3.21) (0: off)."""
+    """Return a sin(2π n t) [-], the relative chamber-volume variation of (3.19)–(3.21) (0: off).
+
+    Parameters
+    ----------
+    time : float
+        Time t [s].
+    speed : float
+        Shaft speed n [rev/s].
+    amplitude : float
+        Amplitude a [-] (0: off).
+
+    Returns
+    -------
+    float
+        a sin(2π n t) [-].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.19)–(3.21).
+    """
     if amplitude == 0.0:
         return 0.0
     return amplitude * math.sin(2.0 * math.pi * speed * time)
@@ -156,19 +227,68 @@ def ripple_factor(time: float, speed: float, amplitude: float) -> float:
 
 @kernel
 def compensator_target(delivery_pressure: float, setting: float, band: float) -> float:
-    """Steady displacement fraction ε_ss [-] of the pressure compensator at ``delivery_pressure``
-    [Pa gauge]: 1 up to ``setting``, 0 from ``setting + band`` on, a C¹ ramp between."""
+    """Return the steady displacement fraction ε_ss [-] of the pressure compensator.
+
+    At ``delivery_pressure`` [Pa gauge]: 1 up to ``setting``, 0 from ``setting + band`` on, a
+    C¹ ramp between.
+
+    Parameters
+    ----------
+    delivery_pressure : float
+        Delivery pressure p_out [Pa, gauge].
+    setting : float
+        Compensator setting p_c [Pa, gauge].
+    band : float
+        Width of the ramp Δp_c [Pa].
+
+    Returns
+    -------
+    float
+        ε_ss [-] in [0, 1].
+    """
     return 1.0 - smoothstep((delivery_pressure - setting) / band)
 
 
 @kernel
 def swash_rate(fraction: float, target: float, time_constant: float) -> float:
-    """dε/dt [1/s] of the swash plate, first order towards ``target`` (docs/simulation.md)."""
+    """Return dε/dt [1/s] of the swash plate, first order towards ``target`` (docs/simulation.md).
+
+    Parameters
+    ----------
+    fraction : float
+        Displacement fraction ε [-].
+    target : float
+        Steady fraction ε_ss [-] (:func:`compensator_target`).
+    time_constant : float
+        Time constant of the swash plate [s].
+
+    Returns
+    -------
+    float
+        dε/dt [1/s].
+    """
     return (target - fraction) / time_constant
 
 
 @kernel
 def compensator_target_slope(delivery_pressure: float, setting: float, band: float) -> float:
-    """dε_ss/dp_out [1/Pa] of :func:`compensator_target`: −smoothstep'((p − p_c)/Δp_c)/Δp_c,
-    i.e. −6 s (1 − s)/Δp_c inside the band (s the fraction of the band), 0 outside."""
+    """Return dε_ss/dp_out [1/Pa] of :func:`compensator_target`.
+
+    −smoothstep'((p − p_c)/Δp_c)/Δp_c, i.e. −6 s (1 − s)/Δp_c inside the band (s the
+    fraction of the band), 0 outside.
+
+    Parameters
+    ----------
+    delivery_pressure : float
+        Delivery pressure p_out [Pa, gauge].
+    setting : float
+        Compensator setting p_c [Pa, gauge].
+    band : float
+        Width of the ramp Δp_c [Pa].
+
+    Returns
+    -------
+    float
+        dε_ss/dp_out [1/Pa].
+    """
     return -smoothstep_slope((delivery_pressure - setting) / band) / band

@@ -71,6 +71,7 @@ class ReservoirParameters:
         plausible=(0.25, 0.75, "a quarter to three quarters full"))
 
     def __post_init__(self) -> None:
+        """Check every parameter's range and that A_S < A_T."""
         check_range(self, "low_pressure_area", low=0.0, high=10.0)
         check_range(self, "high_pressure_area", low=0.0, high=10.0)
         check_range(self, "piston_mass", low=0.0, high=1e5)
@@ -123,7 +124,7 @@ PISTON_MASS_RANGE = (0.5, 3.0)
 
 def estimated_piston_mass(low_pressure_area: float, high_pressure_area: float,
                           stroke: float) -> float:
-    """Moving mass of a bootstrap piston pair estimated from its geometry [kg].
+    """Return the moving mass of a bootstrap piston pair estimated from its geometry [kg].
 
     M_T ≈ ρ_Al A_T t + ρ_steel A_S (x_R,max + l): an aluminium reservoir piston of thickness
     t = :data:`PISTON_DISC_THICKNESS` on a solid steel high-pressure plunger of the stroke
@@ -137,6 +138,18 @@ def estimated_piston_mass(low_pressure_area: float, high_pressure_area: float,
     stroke : float
         Piston stroke x_R,max [m].
 
+    Returns
+    -------
+    float
+        M_T [kg].
+
+    References
+    ----------
+    ASM Handbook vol. 2, 1990 (2.70 g/cm³ for 6061) and vol. 1 (7.85 g/cm³ for carbon
+    steels): the densities :data:`ALUMINIUM_DENSITY`, :data:`STEEL_DENSITY`.
+
+    Examples
+    --------
     >>> round(estimated_piston_mass(4.8e-2, 1.9e-3, 0.04), 2)  # Parker 3810041
     2.19
     """
@@ -146,15 +159,48 @@ def estimated_piston_mass(low_pressure_area: float, high_pressure_area: float,
 
 def seal_coulomb_force(seals: SealParameters, p: ReservoirParameters, p_s: float,
                        p_t: float) -> float:
-    """Running friction of both piston seals F_C [N] at p_S, p_T [Pa gauge], each seal at
-    its own pressure (:func:`hydsize.components.seal.coulomb_force`)."""
+    """Return the running friction of both piston seals F_C [N] at p_S, p_T [Pa gauge].
+
+    Each seal at its own pressure (:func:`hydsize.components.seal.coulomb_force`).
+
+    Parameters
+    ----------
+    seals : SealParameters
+        The seal type of both pistons.
+    p : ReservoirParameters
+        The reservoir (its piston diameters).
+    p_s : float
+        Pressure on the high-pressure piston p_S [Pa, gauge].
+    p_t : float
+        Pressure on the reservoir piston p_T [Pa, gauge].
+
+    Returns
+    -------
+    float
+        F_C [N] (≥ 0).
+    """
     d_t, d_s = p.low_pressure_diameter, p.high_pressure_diameter
     return (coulomb_force(p_t, seals.preload_force(d_t), seals.pressure_coefficient(d_t))
             + coulomb_force(p_s, seals.preload_force(d_s), seals.pressure_coefficient(d_s)))
 
 
 def damping_coefficient(p: ReservoirParameters, bulk_modulus: float, volume: float) -> float:
-    """B_R = 2 ζ √(k M_T) [N·s/m] with k = β A_T² / V_T [N/m] (docs/model.md §3.8)."""
+    """Return B_R = 2 ζ √(k M_T) [N·s/m] with k = β A_T² / V_T [N/m] (docs/model.md §3.8).
+
+    Parameters
+    ----------
+    p : ReservoirParameters
+        The reservoir (A_T, ζ, M_T).
+    bulk_modulus : float
+        Effective bulk modulus β [Pa].
+    volume : float
+        Reservoir oil volume V_T [m³].
+
+    Returns
+    -------
+    float
+        B_R [N·s/m].
+    """
     k = bulk_modulus * p.low_pressure_area**2 / volume
     return 2.0 * p.damping_ratio * math.sqrt(k * p.piston_mass)
 
@@ -162,11 +208,41 @@ def damping_coefficient(p: ReservoirParameters, bulk_modulus: float, volume: flo
 @kernel
 def reservoir_volumes(position: float, area_low: float, area_high: float, stroke: float,
                       dead_low: float, dead_high: float) -> tuple[float, float]:
-    """(V_T chamber without line, V_HP) [m³] at piston ``position`` x_R [m] (docs/model.md §3.6)."""
+    """Return (V_T chamber without line, V_HP) [m³] at piston ``position`` x_R [m] (docs/model.md §3.6).
+
+    Parameters
+    ----------
+    position : float
+        Piston position x_R [m] (0: V_T at its dead volume).
+    area_low, area_high : float
+        Piston areas A_T, A_S [m²].
+    stroke : float
+        Piston stroke x_R,max [m].
+    dead_low, dead_high : float
+        Dead volumes of the low- and high-pressure chambers [m³].
+
+    Returns
+    -------
+    tuple of float
+        (V_T, V_HP) [m³].
+    """
     return dead_low + area_low * position, dead_high + area_high * (stroke - position)
 
 
 @kernel
 def piston_force(p_t: float, p_s: float, area_low: float, area_high: float) -> float:
-    """Net pressure force on the piston pair p_T A_T − p_S A_S [N] (docs/model.md §3.6)."""
+    """Return the net pressure force on the piston pair p_T A_T − p_S A_S [N] (docs/model.md §3.6).
+
+    Parameters
+    ----------
+    p_t, p_s : float
+        Reservoir and supply pressures [Pa, gauge].
+    area_low, area_high : float
+        Piston areas A_T, A_S [m²].
+
+    Returns
+    -------
+    float
+        Force [N], + along x_R (growing V_T).
+    """
     return p_t * area_low - p_s * area_high
