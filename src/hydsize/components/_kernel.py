@@ -38,11 +38,11 @@ def kernel(fn: F | None = None, *, entry: str | None = None) -> Any:
 
 
 def is_kernel(obj: object) -> bool:
-    """True for a function marked with :func:`kernel`."""
+    """Return True for a function marked with :func:`kernel`."""
     return isinstance(getattr(obj, MARK, None), str) and callable(obj)
 
 
 def entry_signature(obj: object) -> str | None:
-    """The entry signature of a marked function, or None (not an entry, or not a kernel)."""
+    """Return the entry signature of a marked function, or None (not an entry, or not a kernel)."""
     sig = getattr(obj, MARK, None)
     return sig if isinstance(sig, str) and sig else None

@@ -51,14 +51,14 @@ class PlausibleRange:
             raise ParameterError("a plausible range needs its reason")
 
     def contains(self, value: float) -> bool:
-        """True when ``value`` lies in [low, high]."""
+        """Return True when ``value`` lies in [low, high]."""
         return self.low <= value <= self.high
 
 
 def param(default: Any = dataclasses.MISSING, *, unit: str, display: str, doc: str,
           source: str = REQUIRED, choices: tuple[str, ...] | None = None,
           plausible: tuple[float, float, str] | None = None) -> Any:
-    """A dataclass field with hydsize's parameter metadata.
+    """Return a dataclass field with hydsize's parameter metadata.
 
     ``choices`` makes a choice parameter: the field holds the float index of a name, and
     ``default`` may be given as the name.  ``plausible`` = (low, high, reason) marks the
@@ -107,12 +107,12 @@ def check_range(obj: object, name: str, *, low: float | None = None, high: float
 
 
 def choice_names(f: dataclasses.Field[Any]) -> tuple[str, ...] | None:
-    """The names of a choice parameter's options, or None for a numeric parameter."""
+    """Return the names of a choice parameter's options, or None for a numeric parameter."""
     return f.metadata.get("choices")
 
 
 def choice_index(choices: tuple[str, ...], value: object, where: str) -> float:
-    """The stored float of a choice given by name (or already as its index).
+    """Return the stored float of a choice given by name (or already as its index).
 
     Raises :class:`ParameterError` naming ``where``, the value and the known names.
     """
@@ -127,10 +127,10 @@ def choice_index(choices: tuple[str, ...], value: object, where: str) -> float:
 
 
 def check_choice(obj: object, name: str) -> None:
-    """Store ``obj.name`` as the float index of its choice (a name is accepted); raise
-    :class:`ParameterError` if it is neither a known name nor a valid index.
+    """Store ``obj.name`` as the float index of its choice (a name is accepted).
 
-    For frozen dataclasses, called from ``__post_init__``.
+    Raise :class:`ParameterError` if it is neither a known name nor a valid index.  For
+    frozen dataclasses, called from ``__post_init__``.
     """
     f = {f.name: f for f in dataclasses.fields(obj)}[name]  # type: ignore[arg-type]
     choices = choice_names(f)

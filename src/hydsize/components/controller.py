@@ -26,6 +26,7 @@ class ControllerParameters:
         source="docs/model.md §3.7: ±10 V, the valve's nominal signal")
 
     def __post_init__(self) -> None:
+        """Check every parameter's range."""
         check_range(self, "proportional_gain", low=0.0, high=1e9)
         check_range(self, "integral_gain", low=0.0, low_inclusive=True, high=1e9)
         check_range(self, "output_limit", low=0.0, high=1e3)
@@ -33,13 +34,43 @@ class ControllerParameters:
 
 @kernel
 def unsaturated_output(error: float, integral: float, kp: float, ki: float) -> float:
-    """K_P e + K_i ∫e [V] (docs/model.md §3.7)."""
+    """Return K_P e + K_i ∫e [V] (docs/model.md §3.7).
+
+    Parameters
+    ----------
+    error : float
+        Position error e [m].
+    integral : float
+        ∫e dt [m·s].
+    kp : float
+        Proportional gain K_P [V/m].
+    ki : float
+        Integral gain K_i [V/(m·s)].
+
+    Returns
+    -------
+    float
+        Controller output before the limit [V].
+    """
     return kp * error + ki * integral
 
 
 @kernel
 def saturate(value: float, limit: float) -> float:
-    """clip(value, −limit, +limit)."""
+    """Return clip(value, −limit, +limit).
+
+    Parameters
+    ----------
+    value : float
+        Value to limit (the controller output [V]).
+    limit : float
+        Symmetric limit (> 0), in the unit of ``value``.
+
+    Returns
+    -------
+    float
+        The limited value.
+    """
     if value > limit:
         return limit
     if value < -limit:
@@ -49,7 +80,22 @@ def saturate(value: float, limit: float) -> float:
 
 @kernel
 def integral_rate(error: float, unsaturated: float, limit: float) -> float:
-    """d(∫e)/dt [m]: e, or 0 while saturated with e pushing further (conditional integration)."""
+    """Return d(∫e)/dt [m]: e, or 0 while saturated with e pushing further (conditional integration).
+
+    Parameters
+    ----------
+    error : float
+        Position error e [m].
+    unsaturated : float
+        Controller output before the limit [V] (:func:`unsaturated_output`).
+    limit : float
+        Output limit U_max [V].
+
+    Returns
+    -------
+    float
+        d(∫e)/dt [m].
+    """
     if unsaturated > limit and error > 0.0:
         return 0.0
     if unsaturated < -limit and error < 0.0:
@@ -69,8 +115,11 @@ def saturate_slope(value: float, limit: float) -> float:
 
 @kernel
 def integral_rate_slope(error: float, unsaturated: float, limit: float) -> float:
-    """∂(d∫e/dt)/∂e [-] of :func:`integral_rate`: 1 while integrating, 0 while it is held
-    (saturated, the error pushing further; the held branch reads neither e nor ∫e)."""
+    """Return ∂(d∫e/dt)/∂e [-] of :func:`integral_rate`.
+
+    1 while integrating, 0 while it is held (saturated, the error pushing further; the held
+    branch reads neither e nor ∫e).
+    """
     if unsaturated > limit and error > 0.0:
         return 0.0
     if unsaturated < -limit and error < 0.0:

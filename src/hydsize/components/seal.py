@@ -123,6 +123,7 @@ class SealParameters:
                                    "in its groove (0.2 mm)"))
 
     def __post_init__(self) -> None:
+        """Check every parameter's range."""
         check_range(self, "friction_coefficient", low=0.0, low_inclusive=True, high=2.0)
         check_range(self, "contact_width", low=0.0, high=0.1)
         check_range(self, "squeeze_stress", low=0.0, low_inclusive=True, high=1e9)
@@ -132,22 +133,63 @@ class SealParameters:
         check_range(self, "presliding_displacement", low=0.0, high=0.01)
 
     def preload_force(self, diameter: float) -> float:
-        """F_pr = μ σ_0 π d b [N] of one seal of sliding diameter ``diameter`` [m] (1)."""
+        """Return F_pr = μ σ_0 π d b [N] of one seal of sliding diameter ``diameter`` [m] (1).
+
+        Parameters
+        ----------
+        diameter : float
+            Sliding diameter d [m].
+
+        Returns
+        -------
+        float
+            F_pr [N].
+        """
         return self.friction_coefficient * self.squeeze_stress * math.pi * diameter \
             * self.contact_width
 
     def pressure_coefficient(self, diameter: float) -> float:
-        """f = μ π d b [N/Pa] of one seal: its friction per pascal it holds (1)."""
+        """Return the pressure coefficient f = μ π d b [N/Pa] of one seal: its friction per pascal it holds (1).
+
+        Parameters
+        ----------
+        diameter : float
+            Sliding diameter d [m].
+
+        Returns
+        -------
+        float
+            f [N/Pa].
+        """
         return self.friction_coefficient * math.pi * diameter * self.contact_width
 
 
 @kernel
 def coulomb_force(pressure: float, preload: float, pressure_coefficient: float) -> float:
-    """Running (Coulomb) friction F_C [N] of one seal holding ``pressure`` [Pa gauge] (1).
+    """Return the running (Coulomb) friction F_C [N] of one seal holding ``pressure`` [Pa gauge] (1).
 
     ``preload`` F_pr [N] and ``pressure_coefficient`` f [N/Pa] as
     :meth:`SealParameters.preload_force` and :meth:`SealParameters.pressure_coefficient`:
     F_C = F_pr + f |p| (Simscape's F_C = F_pr + f_cfr (p_A + p_B), one seal, one pressure).
+
+    Parameters
+    ----------
+    pressure : float
+        Pressure the seal holds p [Pa, gauge] (the other side vented).
+    preload : float
+        F_pr [N].
+    pressure_coefficient : float
+        f [N/Pa].
+
+    Returns
+    -------
+    float
+        F_C [N].
+
+    References
+    ----------
+    MathWorks, Simscape Fluids reference, "Cylinder Friction".
+    Parker, O-Ring Handbook ORD 5700, Appendix A6 "Friction Estimation".
     """
     return preload + pressure_coefficient * abs(pressure)  # Eq. (1)
 
@@ -155,8 +197,31 @@ def coulomb_force(pressure: float, preload: float, pressure_coefficient: float) 
 @kernel
 def stribeck_level(velocity: float, coulomb: float, breakaway: float,
                    stribeck_velocity: float) -> float:
-    """Steady friction magnitude g(v) [N] at ``velocity`` v [m/s] (2):
-    F_C + (F_S − F_C) exp(−(v/v_S)²)."""
+    """Return the steady friction magnitude g(v) [N] at ``velocity`` v [m/s] (2).
+
+    g(v) = F_C + (F_S − F_C) exp(−(v/v_S)²).
+
+    Parameters
+    ----------
+    velocity : float
+        Sliding velocity v [m/s].
+    coulomb : float
+        Running friction F_C [N].
+    breakaway : float
+        Breakaway friction F_S [N].
+    stribeck_velocity : float
+        Stribeck velocity v_S [m/s].
+
+    Returns
+    -------
+    float
+        g(v) [N].
+
+    References
+    ----------
+    Armstrong-Hélouvry, B.; Dupont, P.; Canudas de Wit, C., Automatica 30 (1994)
+    1083–1138.
+    """
     if breakaway == coulomb:
         return coulomb
     r = velocity / stribeck_velocity
@@ -166,12 +231,35 @@ def stribeck_level(velocity: float, coulomb: float, breakaway: float,
 @kernel
 def deflection_rate(velocity: float, deflection: float, level: float, stiffness: float,
                     presliding: float) -> float:
-    """ż [m/s] of the contact deflection z [m] at sliding velocity v [m/s] (3).
+    """Return ż [m/s] of the contact deflection z [m] at sliding velocity v [m/s] (3).
 
     ``level`` g(v) [N] from :func:`stribeck_level`, ``stiffness`` σ_0 [N/m]; ``presliding``
     δ [m] stands for z_ss when σ_0 = 0 (a frictionless seal, whose z carries no force).
     Elastic (ż = v) below z_ba = ELASTIC_FRACTION |z_ss| and whenever z and v have opposite
     signs; sliding (ż → 0 at |z| = |z_ss|) through Dupont et al.'s sine blend (eq. 12).
+
+    Parameters
+    ----------
+    velocity : float
+        Sliding velocity v [m/s].
+    deflection : float
+        Contact deflection z [m].
+    level : float
+        g(v) [N].
+    stiffness : float
+        Contact stiffness σ_0 [N/m].
+    presliding : float
+        Pre-sliding displacement δ [m].
+
+    Returns
+    -------
+    float
+        ż [m/s].
+
+    References
+    ----------
+    Dupont, P.; Hayward, V.; Armstrong, B.; Altpeter, F., "Single state elastoplastic
+    friction models", IEEE Trans. Automatic Control 47(5) (2002) 787–792.  Eq. 12.
     """
     z_ss = level / stiffness if stiffness > 0.0 else presliding
     if z_ss <= 0.0:
@@ -192,23 +280,80 @@ def deflection_rate(velocity: float, deflection: float, level: float, stiffness:
 @kernel
 def friction_force(deflection: float, rate: float, velocity: float, stiffness: float,
                    damping: float, viscous: float, stribeck_velocity: float) -> float:
-    """Friction force [N] opposing ``velocity`` v [m/s] (4):
+    """Return the friction force [N] opposing ``velocity`` v [m/s] (4).
+
     σ_0 z + σ_1 exp(−(v/v_S)²) ż + σ_2 v, with z [m], ż [m/s] (``rate``), σ_0 [N/m],
-    σ_1 [N·s/m] (``damping``), σ_2 [N·s/m] (``viscous``)."""
+    σ_1 [N·s/m] (``damping``), σ_2 [N·s/m] (``viscous``).
+
+    Parameters
+    ----------
+    deflection : float
+        Contact deflection z [m].
+    rate : float
+        ż [m/s].
+    velocity : float
+        Sliding velocity v [m/s].
+    stiffness : float
+        σ_0 [N/m].
+    damping : float
+        σ_1 [N·s/m].
+    viscous : float
+        σ_2 [N·s/m].
+    stribeck_velocity : float
+        v_S [m/s].
+
+    Returns
+    -------
+    float
+        F [N].
+
+    References
+    ----------
+    Canudas de Wit, C.; Olsson, H.; Åström, K. J.; Lischinsky, P., IEEE Trans. Automatic
+    Control 40(3) (1995) 419–425.
+    Dupont, P.; Hayward, V.; Armstrong, B.; Altpeter, F., "Single state elastoplastic
+    friction models", IEEE Trans. Automatic Control 47(5) (2002) 787–792.
+    """
     r = velocity / stribeck_velocity
     return (stiffness * deflection + damping * math.exp(-r * r) * rate
             + viscous * velocity)  # Eq. (4)
 
 
 def contact_stiffness(breakaway_force: float, presliding_displacement: float) -> float:
-    """σ_0 = F_S/δ [N/m]: the contact stiffness that reaches the breakaway force ``F_S`` [N]
-    at the pre-sliding displacement δ [m] (3)."""
+    """Return σ_0 = F_S/δ [N/m], the contact stiffness that reaches the breakaway force at δ (3).
+
+    Parameters
+    ----------
+    breakaway_force : float
+        Breakaway force F_S [N].
+    presliding_displacement : float
+        Pre-sliding displacement δ [m].
+
+    Returns
+    -------
+    float
+        σ_0 [N/m].
+    """
     return breakaway_force / presliding_displacement
 
 
 def contact_damping(stiffness: float, mass: float) -> float:
-    """σ_1 = 2 ζ √(σ_0 M) [N·s/m], ζ = :data:`BRISTLE_DAMPING_RATIO`, for the moving mass
-    ``mass`` M [kg] on the contact stiffness σ_0 [N/m] (4)."""
+    """Return σ_1 = 2 ζ √(σ_0 M) [N·s/m], ζ = :data:`BRISTLE_DAMPING_RATIO` (4).
+
+    For the moving mass ``mass`` M [kg] on the contact stiffness σ_0 [N/m].
+
+    Parameters
+    ----------
+    stiffness : float
+        σ_0 [N/m].
+    mass : float
+        Moving mass M [kg].
+
+    Returns
+    -------
+    float
+        σ_1 [N·s/m].
+    """
     return 2.0 * BRISTLE_DAMPING_RATIO * math.sqrt(stiffness * mass)
 
 
@@ -278,9 +423,11 @@ def deflection_rate_partials(velocity: float, deflection: float, level: float,
 def friction_force_partials(deflection: float, rate: float, velocity: float, stiffness: float,
                             damping: float, viscous: float, stribeck_velocity: float
                             ) -> tuple[float, float, float]:
-    """(∂F/∂z [N/m], ∂F/∂ż [N·s/m], ∂F/∂v [N·s/m]) of :func:`friction_force` (4) at fixed ż:
+    """Return (∂F/∂z [N/m], ∂F/∂ż [N·s/m], ∂F/∂v [N·s/m]) of :func:`friction_force` (4) at fixed ż.
+
     σ_0, σ_1 e and σ_2 − 2 σ_1 e ż v/v_S², e = exp(−(v/v_S)²).  ``deflection`` is unused
-    (F is linear in z); it keeps the law's argument list."""
+    (F is linear in z); it keeps the law's argument list.
+    """
     r = velocity / stribeck_velocity
     e = math.exp(-r * r)
     return stiffness, damping * e, viscous - 2.0 * damping * e * rate * r / stribeck_velocity
