@@ -90,11 +90,11 @@ class Value:
     note: str = ""
 
     def __float__(self) -> float:
-        """The SI value as a float (NaN when undefined)."""
+        """Return the SI value as a float (NaN when undefined)."""
         return math.nan if self.value is None else float(self.value)
 
     def to(self, unit: str) -> float:
-        """The value converted to ``unit`` (e.g. ``"bar"``, ``"L/min"``)."""
+        """Return the value converted to ``unit`` (e.g. ``"bar"``, ``"L/min"``)."""
         from hydsize.units import to_unit
 
         if self.value is None or isinstance(self.value, bool):
@@ -102,6 +102,7 @@ class Value:
         return to_unit(float(self.value), self.unit, unit)
 
     def to_json(self) -> dict[str, Any]:
+        """Return ``{"value", "unit"}`` (and ``"note"`` when there is one), as the JSON output writes it."""
         d: dict[str, Any] = {"value": self.value, "unit": self.unit}
         if self.note:
             d["note"] = self.note
@@ -125,14 +126,14 @@ def read_requirements(path: StrPath) -> RequirementsFile:
 
 
 def example(name: str = "thesis") -> RequirementsFile:
-    """A bundled example's requirements: ``"thesis"``, ``"thesis-as-built"`` or ``"spoiler"``."""
+    """Return a bundled example's requirements: ``"thesis"``, ``"thesis-as-built"`` or ``"spoiler"``."""
     from hydsize.workflows.inputs import example_requirements
 
     return example_requirements(name)
 
 
 def load_catalog(*paths: StrPath, bundled: bool = True) -> Catalog:
-    """The bundled catalogues plus user catalogue files or folders (``--catalog``)."""
+    """Load the bundled catalogues plus user catalogue files or folders (``--catalog``)."""
     from hydsize.catalog import load_catalog as _load
 
     return _load([Path(p) for p in paths], bundled=bundled)
@@ -176,12 +177,12 @@ class Design:
 
     @property
     def parts(self) -> dict[str, Part]:
-        """role → the part in the design (the chosen one, or the closest candidate)."""
+        """Role → the part in the design (the chosen one, or the closest candidate)."""
         return dict(self._loaded.parts)
 
     @property
     def part_ids(self) -> dict[str, str]:
-        """role → part id."""
+        """Role → part id."""
         return {role: p.id for role, p in self._loaded.parts.items()}
 
     @property
@@ -214,8 +215,11 @@ class Design:
         return dict(self._loaded.header.get("missing_simulation_parameters", {}))
 
     def criteria(self, role: str) -> list[Check]:
-        """Every selection criterion of the design's ``role`` part, evaluated as
-        ``hydsize check`` does (SI value, limit and unit; ``passed`` None when unknown)."""
+        """Return every selection criterion of the design's ``role`` part.
+
+        Evaluated as ``hydsize check`` does (SI value, limit and unit; ``passed`` None when
+        unknown).
+        """
         from hydsize.workflows.catalog import check_role
 
         check_role(role)
@@ -241,8 +245,10 @@ class Design:
         return self._loaded.circuit()
 
     def to_json(self) -> dict[str, Any]:
-        """What ``hydsize size --json`` prints (a design made by :func:`size`), without the
-        exit-status keys ``unknown`` and ``strict``."""
+        """Return what ``hydsize size --json`` prints (a design made by :func:`size`).
+
+        Without the exit-status keys ``unknown`` and ``strict``.
+        """
         if self._sized is None:
             raise InputError("a design read from a file has no selection to print",
                              file=self.file, hint="Use hydsize.check(design).to_json()")
@@ -250,6 +256,7 @@ class Design:
         return {k: v for k, v in doc.items() if k not in ("unknown", "strict")}
 
     def __repr__(self) -> str:
+        """Return ``<hydsize.Design FILE: role=id, ...; passed=...>``."""
         ids = ", ".join(f"{r}={i}" for r, i in self.part_ids.items())
         return f"<hydsize.Design {self.file}: {ids}; passed={self.passed}>"
 
@@ -272,8 +279,9 @@ class Design:
     def analyze(self, *, position: QuantityLike | None = None,
                 load: QuantityLike | None = None,
                 step: QuantityLike | None = None) -> AnalysisResult:
-        """Linearise the circuit at its hold equilibrium (``hydsize analyze``;
-        docs/analysis.md): modes, closed-loop bandwidth, margins, linear vs nonlinear step.
+        """Linearise the circuit at its hold equilibrium (``hydsize analyze``; docs/analysis.md).
+
+        The result holds modes, closed-loop bandwidth, margins, linear vs nonlinear step.
 
         ``position`` (from mid-stroke, default 0), ``load`` (default: the design's) and
         ``step`` (default: x_st) take strings with units, pint quantities or SI floats,
@@ -369,8 +377,10 @@ class Design:
         fluid_temperature: QuantityLike | None = None,
         jobs: int | None = None,
     ) -> EnvelopeResult:
-        """Simulate every corner of the requirements' ``[environment]`` altitude_range ×
-        fluid_temperature_range in one batch (``hydsize simulate --envelope``).
+        """Simulate every corner of the environment's ranges in one batch (``hydsize simulate --envelope``).
+
+        The corners are those of the requirements' ``[environment]`` altitude_range ×
+        fluid_temperature_range.
 
         The arguments are :meth:`simulate`'s; ``jobs`` simulations run in parallel
         (default: one per corner, up to the cores).  The result has ``.passed``,
@@ -395,8 +405,9 @@ class Design:
         scheduler: str | None = None,
         plots: bool = True,
     ) -> SweepResult:
-        """Many simulations of the design with parameters varied (``hydsize sweep``;
-        docs/sweep.md): a grid, Monte Carlo, a Latin hypercube or a Sobol' design.
+        """Run many simulations of the design with parameters varied (``hydsize sweep``; docs/sweep.md).
+
+        The design of the sweep is a grid, Monte Carlo, a Latin hypercube or a Sobol' design.
 
         Parameters
         ----------
@@ -431,10 +442,11 @@ class Design:
 
     def report(self, path: StrPath, *, format: Literal["html", "md"] = "html",
                catalogs: Catalog | Sequence[StrPath] | None = None) -> ReportResult:
-        """Write the calculation sheet (``hydsize report``; docs/report.md): requirements,
-        sizing step by step, selection, parts with sources, simulation verdicts and plots,
-        linear analysis, provenance — one self-contained HTML file, or Markdown with its
-        PNGs in ``<stem>_files/``.
+        """Write the calculation sheet (``hydsize report``; docs/report.md).
+
+        Requirements, sizing step by step, selection, parts with sources, simulation
+        verdicts and plots, linear analysis, provenance — one self-contained HTML file, or
+        Markdown with its PNGs in ``<stem>_files/``.
 
         The selection is re-run on ``catalogs`` (default: the design's, or the bundled
         ones).  The result has ``.passed`` (no verdict in the sheet fails), ``.unknown``,
@@ -498,8 +510,9 @@ def verify(requirements: RequirementsFile | StrPath,
            objective: str = "power", scenarios: Sequence[StrPath] = (),
            settling_margin: QuantityLike | None = None, jobs: int | None = None,
            scheduler: str | None = None, output: StrPath | None = None) -> VerifyResult:
-    """Search, design the gain of, simulate and rank the candidate designs
-    (``hydsize size --verify``; docs/verify.md).
+    """Search, design the gain of, simulate and rank the candidate designs (``hydsize size --verify``).
+
+    See docs/verify.md.
 
     Parameters
     ----------
@@ -572,6 +585,7 @@ class TimeSeries(Mapping[str, "np.ndarray"]):
         self.units: dict[str, str] = dict(zip(names, units, strict=True))
 
     def __getitem__(self, name: str) -> np.ndarray:
+        """Return the series ``name`` in SI (``"time"``: the times [s]); KeyError names the closest."""
         if name == "time":
             return self._result.time
         if name in self._result.state_names():
@@ -586,9 +600,11 @@ class TimeSeries(Mapping[str, "np.ndarray"]):
                        + (f"; did you mean {close[0]!r}?" if close else ""))
 
     def __iter__(self) -> Iterator[str]:
+        """Iterate over the series names."""
         return iter(self.units)
 
     def __len__(self) -> int:
+        """Return the number of series."""
         return len(self.units)
 
     def unit(self, name: str) -> str:
@@ -623,7 +639,7 @@ class SimulationRun:
 
     @property
     def metrics(self) -> dict[str, Value]:
-        """name → :class:`Value` (``.value`` SI, ``.unit``, ``.note``; ``.to("bar")``).
+        """Name → :class:`Value` (``.value`` SI, ``.unit``, ``.note``; ``.to("bar")``).
 
         The keys of ``hydsize simulate --json`` (docs/simulation.md §7).
         """
@@ -641,6 +657,7 @@ class SimulationRun:
 
     @property
     def failures(self) -> list[Check]:
+        """The checks that failed (``passed`` False; unknown ones are not failures)."""
         return [c for c in self.result.checks if c.passed is False]
 
     @property
@@ -659,15 +676,18 @@ class SimulationRun:
         return TimeSeries(self.result)
 
     def to_json(self) -> dict[str, Any]:
-        """What ``hydsize simulate --json`` prints (without the ``design``/``outputs`` keys;
-        with the ledger's ``"assumptions"`` when it ran)."""
+        """Return what ``hydsize simulate --json`` prints.
+
+        Without the ``design``/``outputs`` keys; with the ledger's ``"assumptions"`` when it
+        ran.
+        """
         doc = self.result.to_json()
         if self.assumptions is not None:
             doc["assumptions"] = self.assumptions.to_json()
         return doc
 
     def to_frame(self) -> Any:
-        """The time series as a pandas DataFrame indexed by time [s] (pandas is optional).
+        """Return the time series as a pandas DataFrame indexed by time [s] (pandas is optional).
 
         Columns are the series names; ``frame.attrs["units"]`` maps each to its SI unit.
         """
@@ -691,7 +711,7 @@ class SimulationRun:
 
     def plot(self, *series: str, ax: Axes | None = None, unit: str | None = None,
              title: str | None = None) -> Figure:
-        """A matplotlib figure of one standard plot or of named series.
+        """Return a matplotlib figure of one standard plot or of named series.
 
         ``plot()`` is the position and its reference; ``plot("reservoir_pressure")`` one of
         :data:`PLOTS` (as ``--out`` writes them); ``plot("p_S", "p_T", unit="bar")`` any
@@ -708,6 +728,7 @@ class SimulationRun:
         return fig
 
     def __repr__(self) -> str:
+        """Return ``<hydsize.SimulationRun SCENARIO: settling_time=..., passed=...>``."""
         st = self.result.metrics.get("settling_time")
         s = f"settling_time={st.value!r} s, " if st is not None else ""
         return (f"<hydsize.SimulationRun {self.result.scenario.name}: {s}"
