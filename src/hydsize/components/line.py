@@ -31,7 +31,32 @@ LAMINAR_LIMIT = 1.0
 
 @kernel
 def churchill_friction_factor(reynolds: float, relative_roughness: float) -> float:
-    """Darcy friction factor f [-] of Churchill (1977), Eq. 20, for Re > 0."""
+    """Return the Darcy friction factor f [-] of Churchill (1977), Eq. 20, for Re > 0.
+
+    Parameters
+    ----------
+    reynolds : float
+        Reynolds number Re > 0 [-].
+    relative_roughness : float
+        ε/D [-].
+
+    Returns
+    -------
+    float
+        f [-].
+
+    References
+    ----------
+    Churchill, S. W., "Friction-factor equation spans all fluid-flow regimes", *Chemical
+    Engineering* 84 (24), 91–92, 1977, Eq. 20.
+
+    Examples
+    --------
+    Laminar flow gives the Hagen–Poiseuille 64/Re:
+
+    >>> round(churchill_friction_factor(100.0, 0.0), 6)
+    0.64
+    """
     a = (-2.457 * math.log((7.0 / reynolds) ** 0.9 + 0.27 * relative_roughness)) ** 16
     b = (37530.0 / reynolds) ** 16
     return 8.0 * ((8.0 / reynolds) ** 12 + (a + b) ** -1.5) ** (1.0 / 12.0)
@@ -40,10 +65,32 @@ def churchill_friction_factor(reynolds: float, relative_roughness: float) -> flo
 @kernel
 def line_pressure_loss(flow: float, length: float, bore: float, kinematic_viscosity: float,
                        density: float, roughness: float) -> float:
-    """Pressure loss Δp [Pa] of ``flow`` [m³/s] through a straight line (odd in the flow).
+    """Return the pressure loss Δp [Pa] of ``flow`` [m³/s] through a straight line (odd in the flow).
 
-    Parameters: ``length`` L [m], ``bore`` D [m], ``kinematic_viscosity`` ν [m²/s],
-    ``density`` ρ [kg/m³], absolute ``roughness`` ε [m].
+    Parameters
+    ----------
+    flow : float
+        Flow q [m³/s].
+    length : float
+        Line length L [m].
+    bore : float
+        Inner diameter D [m].
+    kinematic_viscosity : float
+        ν [m²/s].
+    density : float
+        ρ [kg/m³].
+    roughness : float
+        Absolute roughness ε [m].
+
+    Returns
+    -------
+    float
+        Δp_line [Pa] (a pressure difference), the sign of ``flow``.
+
+    References
+    ----------
+    Churchill, S. W., "Friction-factor equation spans all fluid-flow regimes", *Chemical
+    Engineering* 84 (24), 91–92, 1977, Eq. 20.
     """
     area = 0.25 * math.pi * bore * bore
     v = abs(flow) / area
@@ -61,11 +108,35 @@ def line_pressure_loss(flow: float, length: float, bore: float, kinematic_viscos
 def series_flow(orifice_coefficient: float, pressure_difference: float,
                 transition_pressure: float, length: float, bore: float,
                 kinematic_viscosity: float, density: float, roughness: float) -> float:
-    """Flow q [m³/s] through an orifice and a line in series under ``pressure_difference``.
+    """Return the flow q [m³/s] through an orifice and a line in series under ``pressure_difference``.
 
     Solves q = c s(Δp − Δp_line(q)) (c: ``orifice_coefficient`` c_d A √(2/ρ), s the
     regularised square root of :mod:`hydsize.components.orifice`).  The residual is
     monotone in q, bracketed by 0 and the orifice-alone flow; Illinois iteration.
+
+    Parameters
+    ----------
+    orifice_coefficient : float
+        c = c_d A √(2/ρ) [m³/(s·√Pa)].
+    pressure_difference : float
+        Total pressure difference Δp [Pa].
+    transition_pressure : float
+        p_tr [Pa] of the regularised square root.
+    length : float
+        Line length L [m] (0: the orifice alone).
+    bore : float
+        Inner diameter D [m].
+    kinematic_viscosity : float
+        ν [m²/s].
+    density : float
+        ρ [kg/m³].
+    roughness : float
+        Absolute roughness ε [m].
+
+    Returns
+    -------
+    float
+        q [m³/s], the sign of Δp.
     """
     dp = abs(pressure_difference)
     hi = orifice_coefficient * regularised_sqrt(dp, transition_pressure)

@@ -18,7 +18,7 @@ from hydsize.components._kernel import kernel
 
 @kernel
 def regularised_sqrt(pressure_drop: float, transition_pressure: float) -> float:
-    """Regularised signed square root s(Δp) [√Pa] (docs/model.md §3.8).
+    """Return the regularised signed square root s(Δp) [√Pa] (docs/model.md §3.8).
 
     Parameters
     ----------
@@ -26,6 +26,19 @@ def regularised_sqrt(pressure_drop: float, transition_pressure: float) -> float:
         Δp across the orifice [Pa], positive in the flow direction named.
     transition_pressure : float
         p_tr [Pa] > 0, the pressure below which the law turns laminar (linear).
+
+    Returns
+    -------
+    float
+        s(Δp) = Δp / (Δp² + p_tr²)^¼ [√Pa].
+
+    Examples
+    --------
+    Far above p_tr it is the square root within (1 + (p_tr/Δp)²)^(−¼) (the module's bound):
+
+    >>> s = regularised_sqrt(100e5, 1e3)
+    >>> abs(s / 100e5**0.5 - 1.0) < 1e-8
+    True
     """
     # x^(1/4) as √√x: two correctly rounded square roots, several times cheaper than a
     # power and within an ulp of it (the right-hand side evaluates this ten times)
@@ -35,19 +48,65 @@ def regularised_sqrt(pressure_drop: float, transition_pressure: float) -> float:
 
 @kernel
 def orifice_coefficient(discharge_coefficient: float, area: float, density: float) -> float:
-    """Turbulent orifice coefficient c_d A √(2/ρ) [m³/(s·√Pa)] (3.16), (3.28), (3.30)."""
+    """Return the turbulent orifice coefficient c_d A √(2/ρ) [m³/(s·√Pa)] (3.16), (3.28), (3.30).
+
+    Parameters
+    ----------
+    discharge_coefficient : float
+        c_d [-].
+    area : float
+        Orifice area A [m²].
+    density : float
+        Fluid density ρ [kg/m³].
+
+    Returns
+    -------
+    float
+        c_d A √(2/ρ) [m³/(s·√Pa)].
+
+    References
+    ----------
+    Condessa, *Development of dynamic model of pressurized hydraulic reservoir for
+    application in aircraft*, UFSC, 2024, eqs. (3.16), (3.28), (3.30).
+    """
     return discharge_coefficient * area * math.sqrt(2.0 / density)
 
 
 @kernel
 def orifice_flow(coefficient: float, pressure_drop: float, transition_pressure: float) -> float:
-    """Flow q = K · s(Δp) [m³/s] through an orifice of coefficient K [m³/(s·√Pa)]."""
+    """Return the flow q = K · s(Δp) [m³/s] through an orifice of coefficient K [m³/(s·√Pa)].
+
+    Parameters
+    ----------
+    coefficient : float
+        K [m³/(s·√Pa)] (:func:`orifice_coefficient`).
+    pressure_drop : float
+        Δp [Pa], positive in the flow direction named.
+    transition_pressure : float
+        p_tr [Pa] (:func:`regularised_sqrt`).
+
+    Returns
+    -------
+    float
+        q [m³/s], the sign of Δp.
+    """
     return coefficient * regularised_sqrt(pressure_drop, transition_pressure)
 
 
 @kernel
 def smoothstep(s: float) -> float:
-    """C¹ ramp 0 → 1 on s ∈ [0, 1] (3s² − 2s³), clamped outside; a regularisation helper."""
+    """Return the C¹ ramp 0 → 1 on s ∈ [0, 1] (3s² − 2s³), clamped outside; a regularisation helper.
+
+    Parameters
+    ----------
+    s : float
+        Argument [-].
+
+    Returns
+    -------
+    float
+        The ramp [-] in [0, 1].
+    """
     if s <= 0.0:
         return 0.0
     if s >= 1.0:
@@ -58,12 +117,30 @@ def smoothstep(s: float) -> float:
 @kernel
 def contact_force(penetration: float, velocity_into: float, stiffness: float,
                   damping: float, smoothing_depth: float) -> float:
-    """Force of a stiff end stop or seat [N], pushing out of the contact (≥ 0 sense).
+    """Return the force of a stiff end stop or seat [N], pushing out of the contact (≥ 0 sense).
 
     F = k·δ + c·v·min(δ/δ_s, 1) for penetration δ > 0 (else 0): a spring-damper whose
     damping fades in over the first δ_s of penetration so that the force is continuous
     when contact starts at non-zero velocity (hydsize choice, docs/model.md §3.1 "stiff
     spring-damper").  ``velocity_into`` is the velocity that increases δ [m/s].
+
+    Parameters
+    ----------
+    penetration : float
+        Penetration δ [m] (≤ 0: no contact).
+    velocity_into : float
+        Velocity that increases δ [m/s].
+    stiffness : float
+        Contact stiffness k [N/m].
+    damping : float
+        Contact damping c [N·s/m].
+    smoothing_depth : float
+        Depth δ_s over which the damping fades in [m].
+
+    Returns
+    -------
+    float
+        F [N] (≥ 0).
     """
     if penetration <= 0.0:
         return 0.0
