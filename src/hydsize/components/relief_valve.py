@@ -659,6 +659,25 @@ def calibrate(rv: ReliefValveParameters, points: tuple[tuple[float, float], ...]
     least two points above cracking, the flow-force coefficient κ (0 … 5) is fitted with k.
     The data sheet's curve is read with the tank at 0 bar gauge.
 
+    Parameters
+    ----------
+    rv : ReliefValveParameters
+        The valve to fit (its geometry, area law and flow-force option are kept).
+    points : tuple of (float, float)
+        Data-sheet points (Q [m³/s], p [Pa, gauge]) of the p–Q curve.
+    discharge_coefficient : float
+        Orifice discharge coefficient c_d [-].
+    density : float
+        Fluid density ρ [kg/m³].
+    key : str
+        The input key the error messages name.
+
+    Returns
+    -------
+    tuple of (ReliefValveParameters, ReliefCalibration)
+        The fitted valve and the fit's record (points, fitted values, model pressures
+        [Pa, gauge]).
+
     Raises
     ------
     ParameterError
