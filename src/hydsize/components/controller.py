@@ -107,7 +107,20 @@ def integral_rate(error: float, unsaturated: float, limit: float) -> float:
 
 @kernel
 def saturate_slope(value: float, limit: float) -> float:
-    """d/dvalue of :func:`saturate`: 1 inside ±limit, 0 where the limit holds."""
+    """d/dvalue of :func:`saturate`: 1 inside ±limit, 0 where the limit holds.
+
+    Parameters
+    ----------
+    value : float
+        Value to limit.
+    limit : float
+        Symmetric limit, in the unit of ``value``.
+
+    Returns
+    -------
+    float
+        1 or 0 [-].
+    """
     if value >= limit or value < -limit:
         return 0.0
     return 1.0
@@ -119,6 +132,20 @@ def integral_rate_slope(error: float, unsaturated: float, limit: float) -> float
 
     1 while integrating, 0 while it is held (saturated, the error pushing further; the held
     branch reads neither e nor ∫e).
+
+    Parameters
+    ----------
+    error : float
+        Position error e [m].
+    unsaturated : float
+        Controller output before the limit [V].
+    limit : float
+        Output limit U_max [V].
+
+    Returns
+    -------
+    float
+        1 or 0 [-].
     """
     if unsaturated > limit and error > 0.0:
         return 0.0

@@ -190,6 +190,18 @@ def churchill_friction_factor_slope(reynolds: float, relative_roughness: float) 
 
         df/dRe = f g' / (12 g),   g' = −12 (8/Re)¹²/Re − 3/2 (A + B)^(−5/2) (A' + B'),
         A' = 16 A L'/L,   L' = −2.457 X'/X,   X' = −0.9 (7/Re)^0.9/Re,   B' = −16 B/Re.
+
+    Parameters
+    ----------
+    reynolds : float
+        Reynolds number Re > 0 [-].
+    relative_roughness : float
+        ε/D [-].
+
+    Returns
+    -------
+    float
+        df/dRe [-].
     """
     x7 = (7.0 / reynolds) ** 0.9
     x = x7 + 0.27 * relative_roughness
@@ -217,6 +229,26 @@ def line_pressure_loss_slope(flow: float, length: float, bore: float,
     Laminar (Re < 1): 32 ρ ν L/(D² a), a = π D²/4.  Otherwise, with v = |q|/a,
     d/dq [f (L/D) ρ v²/2] = (L/D) (ρ/2) (f'(Re) (D/ν) v² + 2 f v)/a, f' of
     :func:`churchill_friction_factor_slope`.
+
+    Parameters
+    ----------
+    flow : float
+        Flow q [m³/s].
+    length : float
+        Line length L [m].
+    bore : float
+        Inner diameter D [m].
+    kinematic_viscosity : float
+        ν [m²/s].
+    density : float
+        ρ [kg/m³].
+    roughness : float
+        Absolute roughness ε [m].
+
+    Returns
+    -------
+    float
+        dΔp_line/dq [Pa·s/m³].
     """
     area = 0.25 * math.pi * bore * bore
     v = abs(flow) / area
@@ -242,6 +274,32 @@ def series_flow_slope(orifice_coefficient: float, pressure_difference: float, fl
 
     with s' of :func:`hydsize.components.orifice.regularised_sqrt_slope` and Δp_line' of
     :func:`line_pressure_loss_slope`; c s'(Δp) without a line (L = 0).
+
+    Parameters
+    ----------
+    orifice_coefficient : float
+        c = c_d A √(2/ρ) [m³/(s·√Pa)].
+    pressure_difference : float
+        Total pressure difference Δp [Pa].
+    flow : float
+        The solution q of :func:`series_flow` [m³/s].
+    transition_pressure : float
+        p_tr [Pa].
+    length : float
+        Line length L [m].
+    bore : float
+        Inner diameter D [m].
+    kinematic_viscosity : float
+        ν [m²/s].
+    density : float
+        ρ [kg/m³].
+    roughness : float
+        Absolute roughness ε [m].
+
+    Returns
+    -------
+    float
+        dq/dΔp [m³/(s·Pa)].
     """
     if orifice_coefficient == 0.0:
         return 0.0

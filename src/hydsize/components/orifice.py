@@ -162,6 +162,18 @@ def regularised_sqrt_slope(pressure_drop: float, transition_pressure: float) -> 
         s'(Δp) = (Δp²/2 + p_tr²) / (Δp² + p_tr²)^(5/4),
 
     1/√p_tr at Δp = 0 (the laminar slope), → 1/(2√|Δp|) far from it (the √ law's).
+
+    Parameters
+    ----------
+    pressure_drop : float
+        Δp [Pa].
+    transition_pressure : float
+        p_tr [Pa] > 0.
+
+    Returns
+    -------
+    float
+        ds/dΔp [1/√Pa].
     """
     a = pressure_drop * pressure_drop + transition_pressure * transition_pressure
     return ((0.5 * pressure_drop * pressure_drop + transition_pressure * transition_pressure)
@@ -170,7 +182,18 @@ def regularised_sqrt_slope(pressure_drop: float, transition_pressure: float) -> 
 
 @kernel
 def smoothstep_slope(s: float) -> float:
-    """d/ds of :func:`smoothstep`: 6 s (1 − s) on (0, 1), 0 outside [1/unit of s]."""
+    """d/ds of :func:`smoothstep`: 6 s (1 − s) on (0, 1), 0 outside [1/unit of s].
+
+    Parameters
+    ----------
+    s : float
+        Argument [-].
+
+    Returns
+    -------
+    float
+        d smoothstep/ds [-].
+    """
     if s <= 0.0 or s >= 1.0:
         return 0.0
     return 6.0 * s * (1.0 - s)
@@ -184,6 +207,24 @@ def contact_force_partials(penetration: float, velocity_into: float, stiffness: 
     In contact (δ > 0, F > 0): ∂F/∂δ = k + c v/δ_s while δ < δ_s (the damping fading in),
     k beyond; ∂F/∂v = c min(δ/δ_s, 1).  Out of contact, or where the force would pull
     (clipped at 0): both 0.
+
+    Parameters
+    ----------
+    penetration : float
+        Penetration δ [m].
+    velocity_into : float
+        Velocity that increases δ [m/s].
+    stiffness : float
+        k [N/m].
+    damping : float
+        c [N·s/m].
+    smoothing_depth : float
+        δ_s [m].
+
+    Returns
+    -------
+    tuple of float
+        (∂F/∂δ [N/m], ∂F/∂v [N·s/m]).
     """
     if penetration <= 0.0:
         return 0.0, 0.0

@@ -444,6 +444,36 @@ def poppet_acceleration_partials(p_rv: float, p_t: float, back_pressure: float, 
     partials come from :func:`hydsize.components.orifice.contact_force_partials` (÷ M).
     ``jet_factor`` j and ``jet_factor_slope`` j' from :func:`jet_force_factor` and
     :func:`jet_force_factor_slope`.
+
+    Parameters
+    ----------
+    p_rv : float
+        Valve chamber pressure [Pa, gauge].
+    p_t : float
+        Outlet (reservoir) pressure p_T [Pa, gauge].
+    back_pressure : float
+        Pressure on the back of the poppet p_b [Pa, gauge].
+    opening : float
+        Poppet opening x [m].
+    seat_diameter : float
+        Seat diameter d [m].
+    cone_angle : float
+        Cone vertex angle α [rad].
+    area_law : float
+        0: "seat"; 1: "thesis" (3.27).
+    jet_factor, jet_factor_slope : float
+        j [m²] and j' [m] (:func:`jet_force_factor`, :func:`jet_force_factor_slope`).
+    stiffness : float
+        Spring rate k [N/m].
+    damping : float
+        Damping coefficient B [N·s/m].
+    mass : float
+        Poppet mass M [kg].
+
+    Returns
+    -------
+    tuple of float
+        (∂ẍ/∂p_rv, ∂ẍ/∂p_T, ∂ẍ/∂p_b [m/(s²·Pa)], ∂ẍ/∂x [1/s²], ∂ẍ/∂ẋ [1/s]).
     """
     a_p = poppet_area(opening, seat_diameter, cone_angle, area_law)
     d_a = poppet_area_slope(opening, seat_diameter, cone_angle, area_law)

@@ -361,7 +361,20 @@ def contact_damping(stiffness: float, mass: float) -> float:
 
 @kernel
 def coulomb_force_slope(pressure: float, pressure_coefficient: float) -> float:
-    """dF_C/dp [N/Pa] of :func:`coulomb_force`: f sign(p), +f at p = 0 (the forward side)."""
+    """dF_C/dp [N/Pa] of :func:`coulomb_force`: f sign(p), +f at p = 0 (the forward side).
+
+    Parameters
+    ----------
+    pressure : float
+        Pressure the seal holds p [Pa, gauge].
+    pressure_coefficient : float
+        f [N/Pa].
+
+    Returns
+    -------
+    float
+        dF_C/dp [N/Pa].
+    """
     return pressure_coefficient if pressure >= 0.0 else -pressure_coefficient
 
 
@@ -373,6 +386,20 @@ def stribeck_level_partials(velocity: float, coulomb: float, breakaway: float,
     With e = exp(−(v/v_S)²): ∂g/∂v = −2 (F_S − F_C) e v/v_S², ∂g/∂F_C = 1 − e,
     ∂g/∂F_S = e (for F_S = F_C these give ∂g/∂v = 0 and, with F_S = r F_C, r = 1, a total
     ∂g/∂F_C of 1, as the law's shortcut g = F_C).
+
+    Parameters
+    ----------
+    velocity : float
+        Sliding velocity v [m/s].
+    coulomb, breakaway : float
+        F_C, F_S [N].
+    stribeck_velocity : float
+        v_S [m/s].
+
+    Returns
+    -------
+    tuple of float
+        (∂g/∂v [N·s/m], ∂g/∂F_C [-], ∂g/∂F_S [-]).
     """
     r = velocity / stribeck_velocity
     e = math.exp(-r * r)
@@ -395,6 +422,24 @@ def deflection_rate_partials(velocity: float, deflection: float, level: float,
     sliding.  ∂ż/∂g = 0 when σ_0 = 0 (z_ss = δ does not depend on g).  At the law's kinks
     (v z = 0, |z| = z_ba, |z| = z_ss) the side taken is the one the code's branches give
     at the point itself.
+
+    Parameters
+    ----------
+    velocity : float
+        Sliding velocity v [m/s].
+    deflection : float
+        Contact deflection z [m].
+    level : float
+        g(v) [N].
+    stiffness : float
+        Contact stiffness σ_0 [N/m].
+    presliding : float
+        Pre-sliding displacement δ [m].
+
+    Returns
+    -------
+    tuple of float
+        (∂ż/∂v [-], ∂ż/∂z [1/s], ∂ż/∂g [m/(s·N)]).
     """
     z_ss = level / stiffness if stiffness > 0.0 else presliding
     if z_ss <= 0.0:
@@ -427,6 +472,24 @@ def friction_force_partials(deflection: float, rate: float, velocity: float, sti
 
     σ_0, σ_1 e and σ_2 − 2 σ_1 e ż v/v_S², e = exp(−(v/v_S)²).  ``deflection`` is unused
     (F is linear in z); it keeps the law's argument list.
+
+    Parameters
+    ----------
+    deflection : float
+        Contact deflection z [m] (unused).
+    rate : float
+        ż [m/s].
+    velocity : float
+        Sliding velocity v [m/s].
+    stiffness, damping, viscous : float
+        σ_0 [N/m], σ_1 [N·s/m], σ_2 [N·s/m].
+    stribeck_velocity : float
+        v_S [m/s].
+
+    Returns
+    -------
+    tuple of float
+        (∂F/∂z [N/m], ∂F/∂ż [N·s/m], ∂F/∂v [N·s/m]).
     """
     r = velocity / stribeck_velocity
     e = math.exp(-r * r)

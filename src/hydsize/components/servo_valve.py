@@ -538,6 +538,26 @@ def edge_flows_split_partials(u: float, p_s: float, p_t: float, p_a: float, p_b:
     with u⁺ = max(u, 0) (∂u⁺/∂u = 1 for u ≥ 0), u⁻ = max(−u, 0) (∂u⁻/∂u = −1 for u < 0) and
     s' of :func:`hydsize.components.orifice.regularised_sqrt_slope`.  Each Δp is the edge's
     own drop (P→A: p_S − p_A, A→T: p_A − p_T, P→B: p_S − p_B, B→T: p_B − p_T).
+
+    Parameters
+    ----------
+    u : float
+        Opening [-].
+    p_s, p_t, p_a, p_b : float
+        Supply, return and chamber pressures [Pa, gauge].
+    k_edge_a, k_edge_b : float
+        K_edge,A, K_edge,B [m³/(s·√Pa)].
+    k_leak_a, k_leak_b : float
+        Orifice-law leakage K_vin,A, K_vin,B [m³/(s·√Pa)].
+    k_lam_a, k_lam_b : float
+        Laminar leakage K_lam,A, K_lam,B [m³/(s·Pa)].
+    p_tr : float
+        Orifice transition pressure [Pa] (§3.8).
+
+    Returns
+    -------
+    tuple of float
+        (g_PA, g_AT, g_PB, g_BT) [m³/(s·Pa)], (h_PA, h_AT, h_PB, h_BT) [m³/s].
     """
     up = u if u > 0.0 else 0.0
     um = -u if u < 0.0 else 0.0
