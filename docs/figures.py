@@ -153,9 +153,9 @@ def _cold(name: str, temperature_c: float, line: float, altitude: float) -> Any:
 
 @functools.cache
 def analysis(name: str) -> Any:
-    from hydsize.report.analysis import analyze_design
+    from hydsize.workflows.analyze import linear_analysis
 
-    return analyze_design(design(name))
+    return linear_analysis(design(name))
 
 
 def mode(name: str, which: str) -> Any:

@@ -1,7 +1,9 @@
 """The public Python API: requirements → sized design → simulation, in a few calls.
 
-Everything here wraps the functions the command line uses, so a script and
-``hydsize size|check|simulate`` give the same numbers::
+A thin veneer over :mod:`hydsize.workflows`, the functions the command line calls too, so
+a script and ``hydsize size|check|simulate|...`` give the same numbers and refuse the same
+input with the same message (the API's names the argument, ``duration``, where the CLI
+shows its option, ``--duration``)::
 
     import hydsize
 
@@ -19,13 +21,12 @@ Pressures are gauge unless a name ends in ``_abs``.  Errors are
 :class:`hydsize.errors.HydsizeError` subclasses with one message naming the key, the
 value and what was expected.
 
-This module imports the sizing, catalogue and simulation layers only when a function
-needs them, so ``import hydsize`` stays cheap.
+This module imports the workflows, and through them the sizing, catalogue and simulation
+layers, only when a function needs them, so ``import hydsize`` stays cheap.
 """
 
 from __future__ import annotations
 
-import copy
 import math
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -35,6 +36,9 @@ from typing import TYPE_CHECKING, Any, Literal
 
 from hydsize.errors import InputError
 from hydsize.simulation.scenario_names import PROFILES
+from hydsize.workflows.inputs import RequirementsFile
+from hydsize.workflows.simulate import INITIAL_STATES as INITIAL_STATES  # what simulate knows
+from hydsize.workflows.values import QuantityLike
 
 if TYPE_CHECKING:  # for annotations only; imported lazily at run time
     import numpy as np
@@ -42,34 +46,32 @@ if TYPE_CHECKING:  # for annotations only; imported lazily at run time
     from matplotlib.figure import Figure
 
     from hydsize.analysis.analyze import AnalysisResult
+    from hydsize.assumptions import LedgerResult
     from hydsize.catalog.loader import Catalog
     from hydsize.catalog.schema import Part
     from hydsize.catalog.select import DesignSelection
     from hydsize.checks import Check
     from hydsize.design_check import CheckReport
+    from hydsize.envelope import EnvelopeResult
     from hydsize.export.hopsan import HopsanExport
     from hydsize.io.design_file import LoadedDesign
     from hydsize.requirements import Requirements
-    from hydsize.search.build import BuiltDesign
     from hydsize.simulation.parameters import CircuitParameters
     from hydsize.simulation.result import SimulationResult, SolverInfo
     from hydsize.simulation.scenarios import Scenario
+    from hydsize.workflows.report import ReportResult
+    from hydsize.workflows.size import SizeResult
+    from hydsize.workflows.sweep import SweepResult
+    from hydsize.workflows.verify import VerifyResult
 
 __all__ = [
     "Design", "RequirementsFile", "SimulationRun", "TimeSeries", "Value",
-    "check", "example", "load_catalog", "load_design", "read_requirements", "size",
+    "check", "example", "load_catalog", "load_design", "read_requirements", "size", "verify",
 ]
 
 StrPath = str | PathLike[str]
-#: A value a person writes: ``"12 s"``, a pint quantity, or a float already in SI.
-QuantityLike = Any
 #: Scenario names :meth:`Design.simulate` knows (or a CSV path, or a Scenario).
 SCENARIOS: dict[str, str] = PROFILES
-#: Initial states :meth:`Design.simulate` knows.
-INITIAL_STATES: dict[str, str] = {
-    "equilibrium": "the computed pressurised static equilibrium (default)",
-    "startup": "at rest, with the pump starting",
-}
 
 
 # --------------------------------------------------------------------------- values
@@ -88,11 +90,11 @@ class Value:
     note: str = ""
 
     def __float__(self) -> float:
-        """The SI value as a float (NaN when undefined)."""
+        """Return the SI value as a float (NaN when undefined)."""
         return math.nan if self.value is None else float(self.value)
 
     def to(self, unit: str) -> float:
-        """The value converted to ``unit`` (e.g. ``"bar"``, ``"L/min"``)."""
+        """Return the value converted to ``unit`` (e.g. ``"bar"``, ``"L/min"``)."""
         from hydsize.units import to_unit
 
         if self.value is None or isinstance(self.value, bool):
@@ -100,107 +102,14 @@ class Value:
         return to_unit(float(self.value), self.unit, unit)
 
     def to_json(self) -> dict[str, Any]:
+        """Return ``{"value", "unit"}`` (and ``"note"`` when there is one), as the JSON output writes it."""
         d: dict[str, Any] = {"value": self.value, "unit": self.unit}
         if self.note:
             d["note"] = self.note
         return d
 
 
-def _quantity_text(value: Any) -> Any:
-    """A pint quantity (from any registry) as text our registry reads; others unchanged."""
-    if hasattr(value, "magnitude") and hasattr(value, "units"):
-        return f"{float(value.magnitude)!r} {value.units}"
-    return value
-
-
-def _si(value: QuantityLike, unit: str, key: str, *, allow_zero: bool = False,
-        allow_negative: bool = False) -> float:
-    """A string with units, a pint quantity, or an SI float → an SI float in ``unit``."""
-    from hydsize.units import parse_quantity
-
-    if isinstance(value, bool):
-        raise InputError("not a quantity", key=key, value=value,
-                         expected=f"a string with units or a float in {unit}")
-    if isinstance(value, (int, float)):
-        v = float(value)
-        if not math.isfinite(v) or (v < 0 and not allow_negative) or (v == 0 and not allow_zero):
-            raise InputError("out of range", key=key, value=value,
-                             expected=f"a finite{'' if allow_negative else ' positive'} value "
-                                      f"in {unit}")
-        return v
-    return parse_quantity(_quantity_text(value), unit, key=key, allow_zero=allow_zero,
-                          allow_negative=allow_negative)
-
-
 # --------------------------------------------------------------------------- requirements
-
-
-@dataclass(frozen=True)
-class RequirementsFile:
-    """Requirements as a file states them (strings with units) and as SI values.
-
-    Attributes
-    ----------
-    values : Requirements
-        The validated requirements, SI floats (pressures gauge).
-    tables : dict
-        The TOML tables as written (``{"motion": {"max_step": "50 mm", ...}, ...}``); a
-        design file stores them and re-reads them on every use.
-    source : str
-        Where they came from (a path, or ``<example NAME>``), for messages.
-    """
-
-    values: Requirements
-    tables: dict[str, Any]
-    source: str
-
-    def __getitem__(self, key: str) -> Any:
-        """The value as written of ``"section.key"``, e.g. ``req["motion.settling_time"]``."""
-        sec, _, name = key.partition(".")
-        try:
-            return self.tables[sec][name]
-        except KeyError:
-            raise KeyError(f"{key!r} is not set in {self.source}") from None
-
-    def with_values(self, changes: Mapping[str, Any] | None = None,
-                    **sections: Mapping[str, Any]) -> RequirementsFile:
-        """A copy with some values changed, validated like a file.
-
-        ``changes`` maps ``"section.key"`` to a value (a string with units, a pint quantity,
-        a part id for ``selection.*``); keyword arguments give whole sections::
-
-            req.with_values({"motion.settling_time": "0.8 s"})
-            req.with_values(selection={"servo_valve": "moog-760-5gpm"})
-
-        A value of None removes the key (its default applies).
-        """
-        from hydsize.io.requirements_file import parse_requirements
-
-        tables = copy.deepcopy(self.tables)
-        items = list((changes or {}).items())
-        for sec, table in sections.items():
-            items += [(f"{sec}.{k}", v) for k, v in table.items()]
-        for key, value in items:
-            sec, dot, name = key.partition(".")
-            if not dot or not name:
-                raise InputError("not a 'section.key' name", key=key,
-                                 expected="e.g. 'motion.settling_time'")
-            if value is None:
-                tables.get(sec, {}).pop(name, None)
-            else:
-                tables.setdefault(sec, {})[name] = _quantity_text(value)
-        source = f"{self.source} (changed in Python)"
-        return RequirementsFile(parse_requirements(tables, file=source), tables, source)
-
-    def write(self, path: StrPath) -> Path:
-        """Write the requirements as a TOML file, atomically; returns the path."""
-        import tomli_w
-
-        from hydsize.atomic import write_text_atomic
-
-        p = Path(path)
-        write_text_atomic(p, tomli_w.dumps(self.tables))
-        return p
 
 
 def read_requirements(path: StrPath) -> RequirementsFile:
@@ -211,42 +120,33 @@ def read_requirements(path: StrPath) -> RequirementsFile:
     InputError
         Naming the file, the key, the value and what was expected.
     """
-    from hydsize.io.requirements_file import parse_requirements, read_toml
+    from hydsize.workflows.inputs import read_requirements as _read
 
-    p = Path(path)
-    tables = read_toml(p)
-    return RequirementsFile(parse_requirements(tables, file=str(p)), tables, str(p))
+    return _read(path)
 
 
 def example(name: str = "thesis") -> RequirementsFile:
-    """A bundled example's requirements (``hydsize example --help`` lists them: ``"thesis"``,
-    ``"thesis-as-built"``, ``"spoiler"``, ``"light-jet-aileron"``, ``"uav-rudder"``,
-    ``"nose-wheel-steering"``)."""
-    import tomllib
+    """Return a bundled example's requirements (``hydsize example --help`` lists them).
 
-    from hydsize.examples import example_text
-    from hydsize.io.requirements_file import parse_requirements
+    ``"thesis"``, ``"thesis-as-built"``, ``"spoiler"``, ``"light-jet-aileron"``,
+    ``"uav-rudder"``, ``"nose-wheel-steering"``.
+    """
+    from hydsize.workflows.inputs import example_requirements
 
-    tables = tomllib.loads(example_text(name))
-    source = f"<example {name}>"
-    return RequirementsFile(parse_requirements(tables, file=source), tables, source)
+    return example_requirements(name)
 
 
 def load_catalog(*paths: StrPath, bundled: bool = True) -> Catalog:
-    """The bundled catalogues plus user catalogue files or folders (``--catalog``)."""
+    """Load the bundled catalogues plus user catalogue files or folders (``--catalog``)."""
     from hydsize.catalog import load_catalog as _load
 
     return _load([Path(p) for p in paths], bundled=bundled)
 
 
 def _as_catalog(catalogs: Catalog | Sequence[StrPath] | None) -> Catalog:
-    from hydsize.catalog.loader import Catalog
+    from hydsize.workflows.inputs import catalog_of
 
-    if isinstance(catalogs, Catalog):
-        return catalogs
-    if isinstance(catalogs, (str, PathLike)):
-        catalogs = [catalogs]
-    return load_catalog(*(catalogs or ()))
+    return catalog_of(catalogs)
 
 
 # --------------------------------------------------------------------------- design
@@ -260,11 +160,12 @@ class Design:
     :func:`check` re-evaluates the parts).
     """
 
-    def __init__(self, loaded: LoadedDesign, *, built: BuiltDesign | None = None,
+    def __init__(self, loaded: LoadedDesign, *, sized: SizeResult | None = None,
                  catalog: Catalog | None = None) -> None:
         self._loaded = loaded
-        self._built = built
-        self._catalog = catalog
+        self._sized = sized
+        self._built = sized.built if sized is not None else None
+        self._catalog = catalog if catalog is not None or sized is None else sized.catalog
         self._evaluated: DesignSelection | None = None
 
     # -- what it is
@@ -280,12 +181,12 @@ class Design:
 
     @property
     def parts(self) -> dict[str, Part]:
-        """role → the part in the design (the chosen one, or the closest candidate)."""
+        """Role → the part in the design (the chosen one, or the closest candidate)."""
         return dict(self._loaded.parts)
 
     @property
     def part_ids(self) -> dict[str, str]:
-        """role → part id."""
+        """Role → part id."""
         return {role: p.id for role, p in self._loaded.parts.items()}
 
     @property
@@ -318,13 +219,14 @@ class Design:
         return dict(self._loaded.header.get("missing_simulation_parameters", {}))
 
     def criteria(self, role: str) -> list[Check]:
-        """Every selection criterion of the design's ``role`` part, evaluated as
-        ``hydsize check`` does (SI value, limit and unit; ``passed`` None when unknown)."""
-        from hydsize.requirements import ROLES
+        """Return every selection criterion of the design's ``role`` part.
 
-        if role not in ROLES:
-            raise InputError("unknown role", key="role", value=role,
-                             expected="one of " + ", ".join(ROLES))
+        Evaluated as ``hydsize check`` does (SI value, limit and unit; ``passed`` None when
+        unknown).
+        """
+        from hydsize.workflows.catalog import check_role
+
+        check_role(role)
         if self._evaluated is None:
             from hydsize.catalog.select import evaluate_parts
 
@@ -347,25 +249,18 @@ class Design:
         return self._loaded.circuit()
 
     def to_json(self) -> dict[str, Any]:
-        """What ``hydsize size --json`` prints (a design made by :func:`size`)."""
-        if self._built is None:
+        """Return what ``hydsize size --json`` prints (a design made by :func:`size`).
+
+        Without the exit-status keys ``unknown`` and ``strict``.
+        """
+        if self._sized is None:
             raise InputError("a design read from a file has no selection to print",
                              file=self.file, hint="Use hydsize.check(design).to_json()")
-        from hydsize.report.sizing import sizing_to_json
-
-        sel = self._built.selection
-        cat = self._catalog
-        return {
-            "requirements": self._loaded.file,
-            "sizing": sizing_to_json(sel.sizing),
-            "selection": sel.to_json(),
-            "settings": sel.settings,
-            "overrides": [list(o) for o in cat.overrides] if cat is not None else [],
-            "design_file": None,
-            "passed": sel.passed,
-        }
+        doc = self._sized.to_json()
+        return {k: v for k, v in doc.items() if k not in ("unknown", "strict")}
 
     def __repr__(self) -> str:
+        """Return ``<hydsize.Design FILE: role=id, ...; passed=...>``."""
         ids = ", ".join(f"{r}={i}" for r, i in self.part_ids.items())
         return f"<hydsize.Design {self.file}: {ids}; passed={self.passed}>"
 
@@ -388,26 +283,20 @@ class Design:
     def analyze(self, *, position: QuantityLike | None = None,
                 load: QuantityLike | None = None,
                 step: QuantityLike | None = None) -> AnalysisResult:
-        """Linearise the circuit at its hold equilibrium (``hydsize analyze``;
-        docs/analysis.md): modes, closed-loop bandwidth, margins, linear vs nonlinear step.
+        """Linearise the circuit at its hold equilibrium (``hydsize analyze``; docs/analysis.md).
+
+        The result holds modes, closed-loop bandwidth, margins, linear vs nonlinear step.
 
         ``position`` (from mid-stroke, default 0), ``load`` (default: the design's) and
-        ``step`` (default: x_st) take strings with units, pint quantities or SI floats.
+        ``step`` (default: x_st) take strings with units, pint quantities or SI floats,
+        within the ranges of ``hydsize analyze`` (docs/cli.md §3).
         The result has ``.passed``, ``.checks``, ``.modes``, ``.bandwidth`` [rad/s],
         ``.margins`` and ``.to_json()`` (what ``analyze --json`` prints).
         """
-        from hydsize.analysis.analyze import check_operating_point
-        from hydsize.ranges import LOAD_FORCE
-        from hydsize.report.analysis import analyze_design
+        from hydsize.workflows.analyze import AnalyzeOptions, analyze
 
-        pos = 0.0 if position is None else _si(position, "m", "position", allow_zero=True,
-                                                allow_negative=True)
-        dx = None if step is None else _si(step, "m", "step", allow_negative=True)
-        force = None if load is None else LOAD_FORCE.check(
-            _si(load, "N", "load", allow_zero=True, allow_negative=True), key="load", shown=load)
-        check_operating_point(self._loaded.circuit().cylinder.stroke, pos, dx,
-                              shown=(position, step))
-        return analyze_design(self._loaded, position=pos, step=dx, load_force=force)
+        options = AnalyzeOptions.from_values(position=position, load=load, step=step)
+        return analyze(self._loaded, options).result
 
     def simulate(
         self,
@@ -417,6 +306,10 @@ class Design:
         load: QuantityLike | None = None,
         initial: Literal["equilibrium", "startup"] = "equilibrium",
         rtol: float | None = None,
+        events: Sequence[str] = (),
+        altitude: QuantityLike | None = None,
+        fluid_temperature: QuantityLike | None = None,
+        assumptions: bool = False,
         progress: Callable[[float], None] | None = None,
     ) -> SimulationRun:
         """Simulate the circuit in time and verify it (``hydsize simulate``).
@@ -425,51 +318,157 @@ class Design:
         ----------
         scenario : str | path | Scenario
             ``"step"`` (the step train of docs/model.md §4), ``"aileron"``,
-            ``"aileron-full"``, a CSV file ``time [s], position [mm][, load [N]]``, or a
+            ``"aileron-full"``, a bundled failure scenario (``"pump-failure"``, ...), a
+            scenario TOML file, a CSV file ``time [s], position [mm][, load [N]]``, or a
             :class:`hydsize.simulation.Scenario`.
         duration : quantity, optional
-            Simulated time (``"12 s"``; a float is seconds); default: the scenario's.
+            Simulated time (``"12 s"``; a float is seconds), at most 3600 s; default: the
+            scenario's.
         load : quantity, optional
-            Constant external load (``"5 kN"``; a float is newtons); default: the design's.
+            Constant external load (``"5 kN"``; a float is newtons), 0 … 100 MN; default:
+            the design's.
         initial : "equilibrium" | "startup"
             Start from the pressurised equilibrium, or from rest with the pump starting.
         rtol : float, optional
-            Solver relative tolerance [-] (default ``hydsize.simulation.run.DEFAULT_RTOL``).
+            Solver relative tolerance [-], 1e-10 … 1e-2 (default
+            ``hydsize.simulation.run.DEFAULT_RTOL``).
+        events : sequence of str
+            Timed events added to the scenario (``"pump-stop at 3 s"``; docs/simulation.md
+            §10), as ``--event``.
+        altitude, fluid_temperature : quantity, optional
+            Altitude of operation (``"10000 m"``) and fluid temperature (``"-40 degC"``, with
+            its scale: the design's named fluid at it; a float is kelvin); default: the
+            design's.
+        assumptions : bool
+            Also run the assumption ledger (``--assumptions``): every assumed parameter of
+            the design's ``[assumptions]`` at each end of its range, one at a time and the
+            adverse combination; the result's :attr:`SimulationRun.assumptions` says which
+            verdict it flips and where.
         progress : callable, optional
             Called with the fraction done (0…1).
+
+        The option ranges are those of ``hydsize simulate`` (docs/cli.md §3).
 
         Raises
         ------
         InputError
-            For an unknown scenario or initial state, a bad quantity, or a value outside
-            ``simulate``'s ranges (:mod:`hydsize.ranges`, docs/cli.md §3).
+            For an unknown scenario or initial state, a bad quantity, a value outside
+            ``simulate``'s ranges (:mod:`hydsize.ranges`, docs/cli.md §3), a reference that
+            leaves the cylinder's stroke, a bad stored range (with ``assumptions``).
         SimulationError
-            When the solver fails (the message names the time and the state).
+            When the solver fails (the message names the design, the time and the state).
         """
-        from hydsize.design import verification_limits
-        from hydsize.simulation import simulate as _simulate
-        from hydsize.simulation.run import DEFAULT_RTOL
+        from hydsize.workflows.simulate import SimulateOptions
+        from hydsize.workflows.simulate import simulate as _simulate
 
-        if initial not in INITIAL_STATES:
-            raise InputError("unknown initial state", key="initial", value=initial,
-                             expected=" or ".join(INITIAL_STATES))
-        from hydsize.ranges import DURATION, LOAD_FORCE, RTOL
+        options = SimulateOptions.from_values(
+            scenario=scenario, events=events, duration=duration, load=load, initial=initial,
+            rtol=rtol, altitude=altitude, fluid_temperature=fluid_temperature,
+            assumptions=assumptions)
+        run = _simulate(self._loaded, options, progress=progress)
+        return SimulationRun(run.result, design=self, assumptions=run.ledger)
 
-        RTOL.check(rtol, key="rtol")
-        dur = None if duration is None else DURATION.check(
-            _si(duration, "s", "duration"), key="duration", shown=duration)
-        force = None if load is None else LOAD_FORCE.check(
-            _si(load, "N", "load", allow_zero=True, allow_negative=True), key="load", shown=load)
-        req = self._loaded.requirements
-        sc = _scenario(scenario, req.max_step)
-        if dur is None:
-            DURATION.check(sc.duration, key="scenario", shown=f"{sc.name}: {sc.duration:g} s")
-        result = _simulate(
-            self._loaded.circuit(), sc,
-            rtol=rtol if rtol is not None else DEFAULT_RTOL, initial=initial,
-            duration=dur, load_force=force,
-            limits=verification_limits(req, self._loaded.parts), progress=progress)
-        return SimulationRun(result, design=self)
+    def envelope(
+        self,
+        scenario: str | StrPath | Scenario = "step",
+        *,
+        duration: QuantityLike | None = None,
+        load: QuantityLike | None = None,
+        initial: Literal["equilibrium", "startup"] = "equilibrium",
+        rtol: float | None = None,
+        events: Sequence[str] = (),
+        altitude: QuantityLike | None = None,
+        fluid_temperature: QuantityLike | None = None,
+        jobs: int | None = None,
+    ) -> EnvelopeResult:
+        """Simulate every corner of the environment's ranges in one batch (``hydsize simulate --envelope``).
+
+        The corners are those of the requirements' ``[environment]`` altitude_range ×
+        fluid_temperature_range.
+
+        The arguments are :meth:`simulate`'s; ``jobs`` simulations run in parallel
+        (default: one per corner, up to the cores).  The result has ``.passed``,
+        ``.corners``, ``.results`` (one batch result per corner: status, metrics, verdicts)
+        and ``.to_json()``.
+        """
+        from hydsize.workflows.simulate import SimulateOptions, envelope
+
+        options = SimulateOptions.from_values(
+            scenario=scenario, events=events, duration=duration, load=load, initial=initial,
+            rtol=rtol, altitude=altitude, fluid_temperature=fluid_temperature)
+        return envelope(self._loaded, options, jobs=jobs).result
+
+    def sweep(
+        self,
+        spec: StrPath | None = None,
+        *,
+        vary: Sequence[str] = (),
+        out: StrPath | None = None,
+        resume: bool = False,
+        jobs: int | None = None,
+        scheduler: str | None = None,
+        plots: bool = True,
+    ) -> SweepResult:
+        """Run many simulations of the design with parameters varied (``hydsize sweep``; docs/sweep.md).
+
+        The design of the sweep is a grid, Monte Carlo, a Latin hypercube or a Sobol' design.
+
+        Parameters
+        ----------
+        spec : path, optional
+            A sweep spec file (docs/sweep.md §1).
+        vary : sequence of str
+            Varied parameters in the short form of ``--vary``
+            (``"simulation.fluid.bulk_modulus=1.0 GPa..1.6 GPa:4"``); each replaces the
+            spec's entry of the same key.  A spec, ``vary`` or both.
+        out : path, optional
+            The results folder, new (default ``SPEC-sweep`` or ``sweep``): ``runs.csv``,
+            ``summary.json``, ``sweep.json``, the plots.
+        resume : bool
+            Continue the interrupted sweep in ``out``.
+        jobs, scheduler
+            Local worker processes (default every core; 1 in this process), or a Dask
+            scheduler's address.
+        plots : bool
+            Write the PNG plots.
+
+        The result has ``.passed`` (every run solved and passed), ``.outcome`` (``.results``
+        one row per run, ``.summary``, ``.files``) and ``.to_json()`` (``sweep --json``).
+        """
+        from hydsize.workflows.sweep import SweepOptions
+        from hydsize.workflows.sweep import sweep as _sweep
+
+        options = SweepOptions(spec=None if spec is None else Path(spec), vary=tuple(vary),
+                               jobs=jobs, scheduler=scheduler,
+                               out=None if out is None else Path(out), resume=resume,
+                               plots=plots)
+        return _sweep(self._loaded, options)
+
+    def report(self, path: StrPath, *, format: Literal["html", "md"] = "html",
+               catalogs: Catalog | Sequence[StrPath] | None = None) -> ReportResult:
+        """Write the calculation sheet (``hydsize report``; docs/report.md).
+
+        Requirements, sizing step by step, selection, parts with sources, simulation
+        verdicts and plots, linear analysis, provenance — one self-contained HTML file, or
+        Markdown with its PNGs in ``<stem>_files/``.
+
+        The selection is re-run on ``catalogs`` (default: the design's, or the bundled
+        ones).  The result has ``.passed`` (no verdict in the sheet fails), ``.unknown``,
+        ``.written`` (the paths) and ``.sheet`` (every section, table and figure).
+        """
+        from hydsize.workflows.report import (
+            ReportOptions,
+            report,
+            sheet_input_built,
+            sheet_input_from_file,
+        )
+
+        options = ReportOptions(output=Path(path), format=format)  # type: ignore[arg-type]
+        source = (sheet_input_built(self._built.document, self.file) if self._built is not None
+                  else sheet_input_from_file(Path(self.file)))
+        cat = self._catalog if catalogs is None and self._catalog is not None else \
+            _as_catalog(catalogs)
+        return report(source, cat, options)
 
     def export_hopsan(self, path: StrPath, scenario: str | StrPath = "step", *,
                       strict: bool = False) -> HopsanExport:
@@ -481,18 +480,10 @@ class Design:
         the variable mapping (``to_json()``) and every difference from hydsize's model.
         With ``strict`` a part with no Hopsan equivalent raises :class:`InputError`.
         """
-        from hydsize.export.hopsan import export_design_hopsan
+        from hydsize.workflows.export import ExportOptions, export
 
-        return export_design_hopsan(self._loaded, Path(path), scenario=str(scenario),
-                                    strict=strict, scenario_key="scenario")
-
-
-def _scenario(scenario: str | StrPath | Scenario, max_step: float) -> Scenario:
-    from hydsize.simulation.scenarios import Scenario, scenario_named
-
-    if isinstance(scenario, Scenario):
-        return scenario
-    return scenario_named(str(scenario), max_step)
+        options = ExportOptions(hopsan=Path(path), scenario=str(scenario), strict=strict)
+        return export(self._loaded, options).exported
 
 
 def size(requirements: RequirementsFile | StrPath,
@@ -515,20 +506,54 @@ def size(requirements: RequirementsFile | StrPath,
     The design is complete even when no part meets a role (the closest candidate is used;
     :attr:`Design.passed` is then False and :attr:`Design.unmet_roles` names the roles).
     """
-    import tomllib
-
-    import tomli_w
-
-    from hydsize.io.design_file import parse_design
-    from hydsize.search.build import build_design
+    from hydsize.workflows.size import SizeOptions
+    from hydsize.workflows.size import size as _size
 
     req = requirements if isinstance(requirements, RequirementsFile) else \
         read_requirements(requirements)
-    cat = _as_catalog(catalogs)
-    built = build_design(req.values, req.tables, req.source, cat, custom=custom)
-    # through TOML and back, exactly as a written design file would be read (as the CLI)
-    loaded = parse_design(tomllib.loads(tomli_w.dumps(built.document)), file=req.source)
-    return Design(loaded, built=built, catalog=cat)
+    sized = _size(req, _as_catalog(catalogs), SizeOptions(custom=custom))
+    return Design(sized.design, sized=sized)
+
+
+def verify(requirements: RequirementsFile | StrPath,
+           catalogs: Catalog | Sequence[StrPath] | None = None, *,
+           objective: str = "power", scenarios: Sequence[StrPath] = (),
+           settling_margin: QuantityLike | None = None, jobs: int | None = None,
+           scheduler: str | None = None, output: StrPath | None = None) -> VerifyResult:
+    """Search, design the gain of, simulate and rank the candidate designs (``hydsize size --verify``).
+
+    See docs/verify.md.
+
+    Parameters
+    ----------
+    requirements, catalogs
+        As :func:`size`.
+    objective : "power" | "margin" | "size"
+        What ranks the verified designs.
+    scenarios : sequence of str or path
+        Further scenarios verified at the designed gain (bundled names or CSV files).
+    settling_margin : quantity, optional
+        The designed gain settles the worst step within (1 − margin)·t_s (``"50 %"`` or
+        0.5; default 20 %).
+    jobs, scheduler
+        Simulations in parallel (default every core; 1 in this process), or a Dask
+        scheduler's address.
+    output : path, optional
+        Write the best design (verified, or the nearest) with its ``[verification]`` table.
+
+    The result has ``.passed`` (a design verifies), ``.search`` (every candidate ranked:
+    ``.search.verified``, ``.search.best``) and ``.to_json()`` (what ``--json`` prints).
+    """
+    from hydsize.workflows.verify import VerifyOptions
+    from hydsize.workflows.verify import verify as _verify
+
+    req = requirements if isinstance(requirements, RequirementsFile) else \
+        read_requirements(requirements)
+    options = VerifyOptions.from_values(
+        objective=objective, scenarios=[str(s) for s in scenarios], jobs=jobs,
+        scheduler=scheduler, settling_margin=settling_margin,
+        output=None if output is None else Path(output))
+    return _verify(req, _as_catalog(catalogs), options)
 
 
 def load_design(path: StrPath) -> Design:
@@ -546,11 +571,11 @@ def check(design: Design | StrPath,
     :class:`~hydsize.checks.Check` with SI value, limit and unit; ``passed`` None when no
     catalogue gives the data), ``.failures()``, ``.to_json()`` (as ``--json``).
     """
-    from hydsize.design_check import check_design
+    from hydsize.workflows.check import check as _check
 
     d = design if isinstance(design, Design) else load_design(design)
     cat = d._catalog if catalogs is None and d._catalog is not None else _as_catalog(catalogs)
-    return check_design(d._loaded, cat)
+    return _check(d._loaded, cat).report
 
 
 # --------------------------------------------------------------------------- simulation
@@ -570,6 +595,7 @@ class TimeSeries(Mapping[str, "np.ndarray"]):
         self.units: dict[str, str] = dict(zip(names, units, strict=True))
 
     def __getitem__(self, name: str) -> np.ndarray:
+        """Return the series ``name`` in SI (``"time"``: the times [s]); KeyError names the closest."""
         if name == "time":
             return self._result.time
         if name in self._result.state_names():
@@ -584,9 +610,11 @@ class TimeSeries(Mapping[str, "np.ndarray"]):
                        + (f"; did you mean {close[0]!r}?" if close else ""))
 
     def __iter__(self) -> Iterator[str]:
+        """Iterate over the series names."""
         return iter(self.units)
 
     def __len__(self) -> int:
+        """Return the number of series."""
         return len(self.units)
 
     def unit(self, name: str) -> str:
@@ -610,14 +638,18 @@ class SimulationRun:
         The simulator's own result object (states, signals, solver statistics, ...).
     design : Design | None
         The design simulated.
+    assumptions : LedgerResult | None
+        The assumption ledger, when asked for (``simulate(..., assumptions=True)``):
+        ``.robust``, ``.flips`` (verdict, parameter, range, flip point), ``.to_json()``.
     """
 
     result: SimulationResult
     design: Design | None = field(default=None, repr=False)
+    assumptions: LedgerResult | None = field(default=None, repr=False)
 
     @property
     def metrics(self) -> dict[str, Value]:
-        """name → :class:`Value` (``.value`` SI, ``.unit``, ``.note``; ``.to("bar")``).
+        """Name → :class:`Value` (``.value`` SI, ``.unit``, ``.note``; ``.to("bar")``).
 
         The keys of ``hydsize simulate --json`` (docs/simulation.md §7).
         """
@@ -635,6 +667,7 @@ class SimulationRun:
 
     @property
     def failures(self) -> list[Check]:
+        """The checks that failed (``passed`` False; unknown ones are not failures)."""
         return [c for c in self.result.checks if c.passed is False]
 
     @property
@@ -653,11 +686,18 @@ class SimulationRun:
         return TimeSeries(self.result)
 
     def to_json(self) -> dict[str, Any]:
-        """What ``hydsize simulate --json`` prints (without the ``design``/``outputs`` keys)."""
-        return self.result.to_json()
+        """Return what ``hydsize simulate --json`` prints.
+
+        Without the ``design``/``outputs`` keys; with the ledger's ``"assumptions"`` when it
+        ran.
+        """
+        doc = self.result.to_json()
+        if self.assumptions is not None:
+            doc["assumptions"] = self.assumptions.to_json()
+        return doc
 
     def to_frame(self) -> Any:
-        """The time series as a pandas DataFrame indexed by time [s] (pandas is optional).
+        """Return the time series as a pandas DataFrame indexed by time [s] (pandas is optional).
 
         Columns are the series names; ``frame.attrs["units"]`` maps each to its SI unit.
         """
@@ -675,13 +715,13 @@ class SimulationRun:
 
     def write(self, out_dir: StrPath) -> list[Path]:
         """Write the CSV, summary and PNG plots into a folder (``--out``), atomically."""
-        from hydsize.simulation.output import write_outputs
+        from hydsize.workflows.simulate import write_outputs
 
         return write_outputs(self.result, Path(out_dir))
 
     def plot(self, *series: str, ax: Axes | None = None, unit: str | None = None,
              title: str | None = None) -> Figure:
-        """A matplotlib figure of one standard plot or of named series.
+        """Return a matplotlib figure of one standard plot or of named series.
 
         ``plot()`` is the position and its reference; ``plot("reservoir_pressure")`` one of
         :data:`PLOTS` (as ``--out`` writes them); ``plot("p_S", "p_T", unit="bar")`` any
@@ -689,46 +729,16 @@ class SimulationRun:
         the lines go into that axes and its figure is returned.  The figure is not
         registered with pyplot (display it in a notebook, or ``fig.savefig(path)``).
         """
-        from matplotlib.figure import Figure
+        from hydsize.report.figures.simulation import series_figure
 
-        from hydsize.simulation import output
-        from hydsize.units import to_unit
-
-        ts = self.timeseries
-        names = series or ("position",)
-        lines: list[tuple[str, str]]
-        if len(names) == 1 and names[0] in PLOTS:
-            fname, std_title, std_series, std_unit, _factor = next(
-                p for p in output._PLOTS if p[0] == f"{names[0]}.png")
-            lines = [(key.split(":", 1)[1], label) for key, label in std_series]
-            unit = unit or std_unit
-            title = title or std_title
-        else:
-            lines = [(n, n) for n in names]
-        si_units = {ts.unit(n) for n, _ in lines}
-        if len(si_units) != 1:
-            raise InputError("the series have different units", key="series",
-                             value=", ".join(n for n, _ in lines),
-                             expected="series of one unit per figure")
-        si_unit = si_units.pop()
-        unit = unit or si_unit
-        factor = to_unit(1.0, si_unit, unit) if unit != si_unit else 1.0
-        if ax is None:
-            fig = Figure(figsize=(8, 4), dpi=100)
-            ax = fig.add_subplot(1, 1, 1)
-        else:
-            fig = ax.figure  # type: ignore[assignment]
-        t = ts["time"]
-        for name, label in lines:
-            ax.plot(t, ts[name] * factor, label=label, lw=1.0)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel(f"[{unit}]")
-        ax.set_title(f"{title or ', '.join(names)} — {self.result.scenario.name}")
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize=8)
+        if not (len(series) == 1 and series[0] in PLOTS):
+            for name in series:
+                self.timeseries.unit(name)  # a helpful KeyError for an unknown name
+        fig: Figure = series_figure(self.result, series, ax=ax, unit=unit, title=title)
         return fig
 
     def __repr__(self) -> str:
+        """Return ``<hydsize.SimulationRun SCENARIO: settling_time=..., passed=...>``."""
         st = self.result.metrics.get("settling_time")
         s = f"settling_time={st.value!r} s, " if st is not None else ""
         return (f"<hydsize.SimulationRun {self.result.scenario.name}: {s}"

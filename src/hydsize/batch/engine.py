@@ -72,7 +72,7 @@ class DaskExecutor(cf.Executor):
 
     @classmethod
     def connect(cls, address: str, timeout: float | None = None, *, security: Any = None,
-                key: str = "--scheduler") -> DaskExecutor:
+                key: str = "scheduler") -> DaskExecutor:
         """Connect to the scheduler at ``address`` (``tcp://HOST:PORT`` or ``tls://HOST:PORT``).
 
         **Trust.**  The scheduler and its workers receive hydsize's code and the runs' data
@@ -234,7 +234,7 @@ def _jobs(jobs: int | None) -> int:
     if jobs is None:
         return os.cpu_count() or 1
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
-        raise InputError("the number of jobs must be a whole number ≥ 1", key="--jobs",
+        raise InputError("the number of jobs must be a whole number ≥ 1", key="jobs",
                          value=jobs)
     return jobs
 

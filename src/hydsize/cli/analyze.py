@@ -7,7 +7,6 @@ from typing import Annotated
 
 import typer
 
-from hydsize.checks import verdict
 from hydsize.cli.base import (
     EXIT_FAIL,
     EXIT_PASS,
@@ -19,17 +18,20 @@ from hydsize.cli.base import (
     _stdout,
     app,
     handle_errors,
+    option_names,
 )
 from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
-    _cli_quantity,
     _design_arg,
 )
 
+#: Library keys of the errors → this command's option names.
+OPTIONS = option_names("position", "load", "step", "out")
+
 
 @app.command("analyze")
-@handle_errors
+@handle_errors(options=OPTIONS)
 def analyze_cmd(
     design: Annotated[
         Path | None, typer.Argument(help="Design TOML file written by hydsize size -o.")
@@ -66,43 +68,22 @@ def analyze_cmd(
     or a design without a pressurised equilibrium, 3 for an internal error.
     """
     _announce_first_compile()
-    from hydsize.report.analysis import analyze_design, render_analysis
+    from hydsize.report.analysis import render_analysis
+    from hydsize.report.verdict import render_unknown
+    from hydsize.workflows.analyze import AnalyzeOptions
+    from hydsize.workflows.analyze import analyze as analyze_design
 
-    if out is not None:
-        from hydsize.analysis.output import check_output_folder
-
-        check_output_folder(out)
+    options = AnalyzeOptions.from_values(position=position, load=load, step=step, out=out,
+                                         strict=strict)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "analyze")
-    from hydsize.analysis.analyze import check_operating_point
-    from hydsize.ranges import LOAD_FORCE
-
-    pos = _cli_quantity(position, "m", "--position", allow_zero=True, allow_negative=True)
-    force = LOAD_FORCE.check(_cli_quantity(load, "N", "--load", allow_zero=True,
-                                           allow_negative=True), key="--load", shown=load)
-    dx = _cli_quantity(step, "m", "--step", allow_negative=True)
-    check_operating_point(loaded.circuit().cylinder.stroke, pos, dx, position_key="--position",
-                          step_key="--step", shown=(position, step))
-    result = analyze_design(loaded, step=dx, position=pos or 0.0, load_force=force)
-    unknown = [c.name for c in result.checks if c.passed is None]
-    passed = verdict(result.passed, unknown, strict)  # shown, "passed" and the exit status
-    doc = result.to_json() | {"passed": passed, "design": loaded.file, "unknown": unknown,
-                              "strict": strict}
-    written = []
-    if out is not None:
-        from hydsize.analysis.output import write_analysis
-
-        written = write_analysis(result, out, doc)
+    result = analyze_design(loaded, options)
     if json_out:
-        _print_json(doc | {"outputs": [str(p) for p in written]})
+        _print_json(result.to_json())
     else:
         console = _stdout()
-        render_analysis(result, console, strict=strict)
-        if written:
-            console.print(f"wrote {len(written)} files to {out}")
-        if unknown:
-            console.print(f"unknown ({'fail under --strict' if strict else 'not failures'}): "
-                          + ", ".join(unknown))
-    raise typer.Exit(code=EXIT_PASS if passed else EXIT_FAIL)
-
-
+        render_analysis(result.result, console, strict=strict)
+        if result.written:
+            console.print(f"wrote {len(result.written)} files to {out}")
+        render_unknown(result.unknown, strict, console)
+    raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)

@@ -7,8 +7,6 @@ from typing import Annotated
 
 import typer
 
-from hydsize.atomic import write_text_atomic
-from hydsize.checks import verdict
 from hydsize.cli.base import (
     EXIT_FAIL,
     EXIT_PASS,
@@ -25,7 +23,6 @@ from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
     _design_arg,
-    _scenario,
 )
 
 
@@ -58,56 +55,27 @@ def check_cmd(
     """
     if verify:
         _announce_first_compile()
-    from hydsize.design_check import check_design
     from hydsize.report.check import render_check
-    from hydsize.report.junit import junit_xml
-    from hydsize.requirements import ROLES
+    from hydsize.report.verdict import render_unknown
+    from hydsize.workflows.check import CheckOptions
+    from hydsize.workflows.check import check as check_design
 
     cat = _catalog(catalog)
     loaded = _design_arg(design, example, cat, "check")
-    report = check_design(loaded, cat)
-    if junit is not None:
-        write_text_atomic(junit, junit_xml([(r, report.checks(r)) for r in ROLES],
-                                           name=f"hydsize check {loaded.file}"))
-    unknown = [f"{r}.{c.name}" for r in ROLES for c in report.checks(r) if c.passed is None]
-    recheck = None
-    ledger = None
-    if verify:
-        from hydsize.search.record import recheck_design
-
-        recheck = recheck_design(loaded, _scenario)
-        if loaded.assumptions:  # the design stores its assumptions: their ledger too
-            from hydsize.assumptions import run_ledger
-            from hydsize.design import verification_limits
-            from hydsize.search.verify import step_scenario
-
-            ledger = run_ledger(loaded.circuit(), loaded.assumptions,
-                                step_scenario(loaded.requirements), file=loaded.file,
-                                limits=verification_limits(loaded.requirements, loaded.parts))
-    passed = verdict(report.passed and (recheck is None or recheck.passed), unknown, strict)
-    passed = passed and not (strict and ledger is not None and not ledger.robust)
+    result = check_design(loaded, cat, CheckOptions(junit=junit, strict=strict, verify=verify))
     if json_out:
-        _print_json(report.to_json() | {"passed": passed, "unknown": unknown, "strict": strict}
-                    | ({"verification": recheck.to_json()} if recheck is not None else {})
-                    | ({"assumptions": ledger.to_json()} if ledger is not None else {}))
+        _print_json(result.to_json())
     else:
         out = _stdout()
-        render_check(report, out, strict_unknown=unknown if strict else (),
-                     passed=report.passed and (recheck is None or recheck.passed)
-                     and not (strict and ledger is not None and not ledger.robust))
-        if unknown:
-            out.print(f"unknown ({'fail under --strict' if strict else 'not failures'}): "
-                      + ", ".join(unknown))
-        if recheck is not None:
-            from hydsize.search.render import render_recheck
+        render_check(result.report, out, strict_unknown=result.unknown if strict else (),
+                     passed=result.passed and not result.flip_fails)
+        render_unknown(result.unknown, strict, out)
+        if result.recheck is not None:
+            from hydsize.report.search import render_recheck  # imports the search (NumPy)
 
-            render_recheck(recheck, out)
-        if ledger is not None:
+            render_recheck(result.recheck, out)
+        if result.ledger is not None:
             from hydsize.report.assumptions import render_assumptions
 
-            render_assumptions(ledger, out)
-    raise typer.Exit(code=EXIT_PASS if passed else EXIT_FAIL)
-
-
-
-
+            render_assumptions(result.ledger, out)
+    raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)

@@ -6,7 +6,6 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
-from rich.markup import escape
 
 from hydsize.cli.base import (
     EXIT_PASS,
@@ -18,6 +17,7 @@ from hydsize.cli.base import (
     app,
     err_console,
     handle_errors,
+    option_names,
 )
 from hydsize.cli.common import (
     _announce_first_compile,
@@ -27,9 +27,12 @@ from hydsize.cli.common import (
 from hydsize.errors import InputError
 from hydsize.simulation.scenario_names import PROFILES
 
+#: Library keys of the errors → this command's option names.
+OPTIONS = option_names("hopsan", "scenario", "strict")
+
 
 @app.command("export")
-@handle_errors
+@handle_errors(options=OPTIONS)
 def export_cmd(
     design: Annotated[
         Path | None, typer.Argument(help="Design TOML file written by hydsize size -o.")
@@ -68,22 +71,16 @@ def export_cmd(
         raise InputError("give the file to write", key="--hopsan",
                          expected="hydsize export DESIGN --hopsan OUT.hmf")
     _announce_first_compile()
-    from hydsize.export.hopsan import export_design_hopsan
-    from hydsize.report.hopsan import render_hopsan_export
+    from hydsize.report.hopsan import render_hopsan_export, render_no_equivalent
+    from hydsize.workflows.export import ExportOptions, export
 
+    options = ExportOptions(hopsan=hopsan, scenario=scenario, strict=strict)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "export")
-    exported = export_design_hopsan(loaded, hopsan, scenario=scenario, strict=strict)
-    for d in exported.no_equivalent:
-        err_console.print(f"[bold yellow]warning:[/] {escape(d.part)} has no Hopsan "
-                          f"equivalent: hydsize {escape(d.hydsize)}; the model uses "
-                          f"{escape(d.hopsan)} (--strict makes this an error)", soft_wrap=True)
+    result = export(loaded, options)
+    render_no_equivalent(result.exported, err_console)
     if json_out:
-        doc = exported.to_json()
-        doc["design"] = loaded.file
-        doc["output"] = str(hopsan)
-        doc["strict"] = strict
-        _print_json(doc)
+        _print_json(result.to_json())
     else:
-        render_hopsan_export(exported, hopsan, _stdout())
+        render_hopsan_export(result.exported, hopsan, _stdout())
     raise typer.Exit(code=EXIT_PASS)

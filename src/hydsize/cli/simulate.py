@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.markup import escape
@@ -23,23 +23,30 @@ from hydsize.cli.base import (
     app,
     err_console,
     handle_errors,
+    option_names,
 )
 from hydsize.cli.common import (
-    INITIAL_STATES,
     _announce_first_compile,
     _catalog,
-    _cli_quantity,
+    _complete_initial,
     _complete_scenario,
     _design_arg,
-    _scenario,
 )
-from hydsize.errors import InputError
-from hydsize.ranges import ALTITUDE, DURATION, LOAD_FORCE, RTOL
+from hydsize.errors import renamed_text
 from hydsize.simulation.scenario_names import BUNDLED, PROFILES
+
+if TYPE_CHECKING:  # imported lazily at run time: `hydsize --help` stays fast
+    from hydsize.io.design_file import LoadedDesign
+    from hydsize.workflows.simulate import SimulateOptions
+
+#: Library keys of the errors → this command's option names.
+OPTIONS = option_names("scenario", "duration", "load", "initial", "rtol", "out", "altitude",
+                       "fluid_temperature", "envelope", "assumptions", "strict",
+                       event="--event")
 
 
 @app.command("simulate")
-@handle_errors
+@handle_errors(options=OPTIONS)
 def simulate_cmd(
     design: Annotated[
         Path | None, typer.Argument(help="Design TOML file written by hydsize size -o.")
@@ -72,7 +79,7 @@ def simulate_cmd(
     ] = None,
     initial: Annotated[
         str, typer.Option("--initial", metavar="equilibrium|startup",
-                          autocompletion=lambda: list(INITIAL_STATES),
+                          autocompletion=_complete_initial,
                           help="equilibrium: start from the computed pressurised "
                           "equilibrium; startup: from rest with the pump starting.")
     ] = "equilibrium",
@@ -120,176 +127,60 @@ def simulate_cmd(
     internal error.
     """
     _announce_first_compile()
-    from hydsize.design import verification_limits
-    from hydsize.errors import SimulationError
     from hydsize.report.simulation import render_simulation
-    from hydsize.simulation import simulate
-    from hydsize.simulation.output import write_outputs
-    from hydsize.simulation.run import DEFAULT_RTOL
+    from hydsize.report.verdict import render_unknown
+    from hydsize.workflows.simulate import SimulateOptions
+    from hydsize.workflows.simulate import simulate as simulate_design
 
-    if initial not in INITIAL_STATES:
-        raise InputError("unknown initial state", key="--initial", value=initial,
-                         expected="equilibrium or startup")
-    RTOL.check(rtol, key="--rtol")
-    dur = DURATION.check(_cli_quantity(duration, "s", "--duration"), key="--duration",
-                         shown=duration)
-    force = LOAD_FORCE.check(_cli_quantity(load, "N", "--load", allow_zero=True,
-                                           allow_negative=True), key="--load", shown=load)
-    alt = ALTITUDE.check(_cli_quantity(altitude, "m", "--altitude", allow_zero=True,
-                                       allow_negative=True), key="--altitude", shown=altitude)
-    if out is not None and out.exists():
-        raise InputError("the output folder exists already", file=str(out),
-                         hint="Name a new folder; hydsize never overwrites results")
+    options = SimulateOptions.from_values(
+        scenario=scenario, events=event or (), duration=duration, load=load, initial=initial,
+        rtol=rtol, altitude=altitude, fluid_temperature=fluid_temperature, out=out,
+        assumptions=assumptions, strict=strict)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "simulate")
-    req = loaded.requirements
-    circuit = loaded.circuit()
-    if alt is not None:
-        circuit = circuit.replace(load={"altitude": alt})
-    from hydsize.units import parse_temperature
-
-    temp = None if fluid_temperature is None else parse_temperature(
-        fluid_temperature, key="--fluid-temperature")
-    if temp is not None:
-        if req.fluid_name is None:
-            raise InputError("--fluid-temperature needs a named fluid", key="--fluid-temperature",
-                             value=fluid_temperature, hint="Add [environment] fluid = "
-                             '"MIL-PRF-5606" (or another, docs/requirements.md) to the '
-                             "requirements")
-        from hydsize.simulation.parameters import with_fluid
-
-        circuit = with_fluid(circuit, req.fluid_name, temp, key="--fluid-temperature")
-    sc = _scenario(scenario, req.max_step)
-    if dur is None and sc.duration > DURATION.high:
-        raise InputError("the scenario lasts longer than hydsize simulates", key="--scenario",
-                         value=f"{scenario}: {sc.duration:g} s",
-                         expected=f"at most {DURATION.high:g} s; pass --duration to simulate "
-                                  "its beginning (docs/cli.md §3)")
-    half = circuit.cylinder.stroke / 2
-    reach = float(abs(sc.position).max())
-    if reach > half:
-        raise InputError(
-            "the reference leaves the cylinder's stroke", file=loaded.file, key="--scenario",
-            value=f"{scenario}: |x_ref| up to {reach * 1e3:g} mm",
-            expected=f"at most half the stroke ({half * 1e3:g} mm) from mid-stroke "
-                     "(simulation.cylinder.stroke)")
-    limits = verification_limits(req, loaded.parts)
-    if event:
-        from hydsize.simulation.events import check_times, parse_events
-
-        evs = parse_events(event, key="--event")
-        check_times(evs, dur if dur is not None else sc.duration, key="--event")
-        sc = sc.with_events(evs)
-    if dur is not None and sc.events:
-        from hydsize.simulation.events import check_times
-
-        check_times(sc.events, dur, key="--duration")
-    if envelope and assumptions:
-        raise InputError("--assumptions runs one design's ledger; an envelope has several "
-                         "corners", key="--assumptions",
-                         hint="Drop --envelope, or run the ledger at one corner with "
-                              "--altitude and --fluid-temperature")
     if envelope:
-        _simulate_envelope(loaded, circuit, sc, limits, dur, force, initial, rtol, out,
-                           alt, temp, json_out, strict)
-    show_progress = not json_out and sys.stderr.isatty()
-    kwargs: dict[str, Any] = dict(
-        rtol=rtol if rtol is not None else DEFAULT_RTOL, initial=initial, duration=dur,
-        load_force=force, limits=limits,
-    )
-    try:
-        if show_progress:
-            from rich.progress import Progress
+        _envelope(loaded, options, json_out)
+    if not json_out and sys.stderr.isatty():
+        from hydsize.report.progress import simulation_progress
 
-            with Progress(console=err_console, transient=True) as bar:
-                task = bar.add_task(f"simulating {sc.name}", total=1.0)
-                result = simulate(circuit, sc, progress=lambda f: bar.update(task, completed=f),
-                                  **kwargs)
-        else:
-            result = simulate(circuit, sc, **kwargs)
-    except SimulationError as exc:
-        raise SimulationError(f"{loaded.file}: {exc}") from None
-    written = write_outputs(result, out) if out is not None else []
-    unknown = result.unknown
-    passed = result.verdict(strict)  # one verdict: shown, "passed" and the exit status
-    ledger = None
-    if assumptions:
-        from hydsize.assumptions import run_ledger
-
-        ledger = run_ledger(circuit, loaded.assumptions, sc, file=loaded.file, **kwargs)
-        passed = passed and not (strict and not ledger.robust)  # a flip fails under --strict
+        with simulation_progress(err_console, scenario) as progress:
+            result = simulate_design(loaded, options, progress=progress)
+    else:
+        result = simulate_design(loaded, options)
     if json_out:
-        doc = result.to_json()
-        doc["passed"] = passed
-        doc["design"] = loaded.file
-        doc["outputs"] = [str(p) for p in written]
-        doc["unknown"] = unknown
-        doc["strict"] = strict
-        if ledger is not None:
-            doc["assumptions"] = ledger.to_json()
-        doc["fluid"] = {"name": req.fluid_name,
-                        "temperature": temp if temp is not None else req.fluid_temperature,
-                        **{k: getattr(circuit.fluid, k) for k in
-                           ("density", "kinematic_viscosity", "bulk_modulus")}}
-        _print_json(doc)
+        _print_json(result.to_json())
     else:
         console = _stdout()
-        flipped = ledger is not None and strict and not ledger.robust
-        render_simulation(result, console, strict=strict,
+        render_simulation(result.result, console, strict=strict,
                           also_failed="an assumption flips a verdict (the ledger below)"
-                          if flipped else "")
-        if ledger is not None:
+                          if result.flip_fails else "")
+        if result.ledger is not None:
             from hydsize.report.assumptions import render_assumptions
 
-            render_assumptions(ledger, console)
-        if written:
-            console.print(f"wrote {len(written)} files to {out}")
-        if unknown:
-            console.print(f"unknown ({'fail under --strict' if strict else 'not failures'}): "
-                          + ", ".join(unknown))
-    raise typer.Exit(code=EXIT_PASS if passed else EXIT_FAIL)
+            render_assumptions(result.ledger, console)
+        if result.written:
+            console.print(f"wrote {len(result.written)} files to {out}")
+        render_unknown(result.unknown, strict, console)
+    raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)
 
 
-def _simulate_envelope(loaded: Any, circuit: Any, sc: Any, limits: Any, dur: float | None,
-                       force: float | None, initial: str, rtol: float | None,
-                       out: Path | None, alt: float | None, temp: float | None,
-                       json_out: bool, strict: bool = False) -> None:
-    """simulate --envelope: every corner in one batch; exit 0 all pass, 1 a verdict fails,
-    2 a corner with bad input or a solver failure, 3 an internal error."""
-    from hydsize.envelope import envelope_corners, simulate_envelope
+def _envelope(loaded: LoadedDesign, options: SimulateOptions, json_out: bool) -> None:
+    """simulate --envelope: exit 0 all pass, 1 a verdict fails, 2 a corner with bad input or
+    a solver failure, 3 an internal error."""
     from hydsize.report.envelope import render_envelope
-    from hydsize.simulation.run import DEFAULT_RTOL
+    from hydsize.workflows.simulate import envelope
 
-    req = loaded.requirements
-    if out is not None:
-        raise InputError("--out writes one run's time series; an envelope has several",
-                         key="--out", hint="Drop --out, or simulate one corner with "
-                         "--altitude and --fluid-temperature")
-    if req.altitude_range is None and req.fluid_temperature_range is None:
-        raise InputError("the requirements give no envelope", key="--envelope",
-                         hint="Add [environment] altitude_range = [\"0 m\", \"10000 m\"] "
-                              "and/or fluid_temperature_range = [\"-40 degC\", \"100 degC\"]")
-    corners = envelope_corners(
-        circuit.load.altitude if alt is None else alt,
-        req.fluid_temperature if temp is None else temp,
-        altitude_range=req.altitude_range, fluid_temperature_range=req.fluid_temperature_range)
-    result = simulate_envelope(circuit, req.fluid_name, corners, sc, limits=limits,
-                               duration=dur, initial=initial, load_force=force,
-                               rtol=rtol if rtol is not None else DEFAULT_RTOL)
+    res = envelope(loaded, options)
     if json_out:
-        doc = result.to_json(strict)
-        doc["design"] = loaded.file
-        doc["strict"] = strict
-        _print_json(doc)
+        _print_json(res.to_json())
     else:
-        render_envelope(result, _stdout(), strict)
-    if result.internal_error:
+        render_envelope(res.result, _stdout(), options.strict)
+    if res.result.internal_error:
         raise typer.Exit(code=EXIT_INTERNAL)
-    if result.failed_to_run:
-        for r in result.failed_to_run:
-            err_console.print(f"[bold red]error:[/] corner {r.values}: {escape(r.message)}",
-                              soft_wrap=True)
+    for r in res.result.failed_to_run:
+        err_console.print(f"[bold red]error:[/] corner {r.values}: "
+                          f"{escape(renamed_text(r.message, OPTIONS))}",
+                          soft_wrap=True)
+    if res.result.failed_to_run:
         raise typer.Exit(code=EXIT_INPUT)
-    raise typer.Exit(code=EXIT_PASS if result.verdict(strict) else EXIT_FAIL)
-
-
+    raise typer.Exit(code=EXIT_PASS if res.accepted else EXIT_FAIL)

@@ -4,15 +4,12 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated
 
 import typer
-from rich.markup import escape
 
-from hydsize.checks import verdict
 from hydsize.cli.base import (
     EXIT_FAIL,
-    EXIT_INTERRUPTED,
     EXIT_PASS,
     CatalogOpt,
     ExampleOpt,
@@ -23,23 +20,27 @@ from hydsize.cli.base import (
     app,
     err_console,
     handle_errors,
+    option_names,
 )
 from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
-    _load_requirements_arg,
-    _override_notes,
-    _scenario,
+    _requirements_arg,
 )
 from hydsize.errors import InputError
 
 if TYPE_CHECKING:  # imported lazily at run time: `hydsize --help` stays fast
     from hydsize.catalog.loader import Catalog
-    from hydsize.requirements import Requirements
+    from hydsize.workflows.inputs import RequirementsFile
+
+
+#: Library keys of the errors → this command's option names.
+OPTIONS = option_names("objective", "jobs", "scheduler", "settling_margin", "verify",
+                       scenarios="--scenario")
 
 
 @app.command("size")
-@handle_errors
+@handle_errors(options=OPTIONS)
 def size_cmd(
     file: Annotated[
         Path | None, typer.Argument(help="Requirements TOML file (see docs/requirements.md).")
@@ -100,167 +101,54 @@ def size_cmd(
     """
     if verify:
         _announce_first_compile()
-    from hydsize.io.design_file import write_design
-    from hydsize.report.selection import render_selection
-    from hydsize.report.sizing import render_sizing, sizing_to_json
-    from hydsize.search.build import build_design
+    from hydsize.report.sizing import render_size
+    from hydsize.report.verdict import render_unknown
+    from hydsize.workflows.size import SizeOptions
+    from hydsize.workflows.size import size as size_design
 
-    req, raw, name = _load_requirements_arg(file, example)
+    req = _requirements_arg(file, example)
     cat = _catalog(catalog)
     if verify:
-        _size_verify(req, raw, name, cat, output, json_out, objective, scenario or [], jobs,
+        _size_verify(req, cat, output, json_out, objective, scenario or [], jobs,
                      scheduler, settling_margin, strict, custom=not no_custom)
     elif objective != "power" or scenario or jobs is not None or scheduler is not None \
             or settling_margin is not None:
         raise InputError("--objective, --scenario, --jobs, --scheduler and --settling-margin "
                          "need --verify", key="--verify", hint="Add --verify")
-    built = build_design(req, raw, name, cat, custom=not no_custom)
-    sel = built.selection
-    evaluations = {role: rs.evaluation for role, rs in sel.roles.items()}
-    unknown = [f"{role}.{c.name}" for role, ev in evaluations.items() if ev is not None
-               for c in ev.checks if c.passed is None]
-    passed = verdict(sel.passed, unknown, strict)  # shown, "passed" and the exit status
-    if output is not None:
-        write_design(output, built.document)
+    result = size_design(req, cat, SizeOptions(output=output, strict=strict,
+                                               custom=not no_custom))
     if json_out:
-        _print_json({
-            "requirements": name,
-            "sizing": sizing_to_json(sel.sizing),
-            "selection": sel.to_json(),
-            "settings": sel.settings,
-            "overrides": [list(o) for o in cat.overrides],
-            "design_file": str(output) if output else None,
-            "passed": passed,
-            "unknown": unknown,
-            "strict": strict,
-        })
+        _print_json(result.to_json())
     else:
         out = _stdout()
-        render_sizing(sel.sizing, out)
-        out.print()
-        _override_notes(cat, out)
-        render_selection(sel, out, cat, strict_unknown=unknown if strict else ())
-        if built.assembled.missing:
-            out.print("note: before hydsize simulate, the design needs "
-                      + ", ".join(f"simulation.{k} ({why})"
-                                  for k, why in built.assembled.missing.items()))
-        if output is not None:
-            out.print(f"design written to {output}"
-                      + (f" (closest candidates for {', '.join(built.unmet)}, which no part meets)"
-                         if built.unmet else ""))
-        if unknown:
-            out.print(f"unknown ({'fail under --strict' if strict else 'not failures'}): "
-                      + ", ".join(unknown))
-    raise typer.Exit(code=EXIT_PASS if passed else EXIT_FAIL)
+        render_size(result.built, cat, output, out,
+                    strict_unknown=result.unknown if strict else ())
+        render_unknown(result.unknown, strict, out)
+    raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)
 
 
-def _size_verify(req: Requirements, raw: dict[str, Any], name: str, cat: Catalog,
-                 output: Path | None, json_out: bool, objective: str, scenarios: list[str],
-                 jobs: int | None, scheduler: str | None,
-                 settling_margin: str | None = None, strict: bool = False,
-                 custom: bool = True) -> None:
+def _size_verify(requirements: RequirementsFile, cat: Catalog, output: Path | None,
+                 json_out: bool, objective: str, scenarios: list[str], jobs: int | None,
+                 scheduler: str | None, settling_margin: str | None,
+                 strict: bool = False, custom: bool = True) -> None:
     """``size --verify`` (docs/verify.md): search, verify, rank; exit 0 or 1."""
-    from hydsize.batch import BatchInterrupted, make_executor, stop_executor
-    from hydsize.io.design_file import write_design
-    from hydsize.report.sizing import sizing_to_json
-    from hydsize.search.objective import check_objective
-    from hydsize.search.record import best_design_document, scenario_sources
-    from hydsize.search.render import render_search
-    from hydsize.search.verify import step_scenario, verify_designs
+    from hydsize.report.search import render_verify
+    from hydsize.workflows.verify import VerifyOptions, verify
 
-    check_objective(objective)
-    step_scenario(req)  # bad input before any simulation
-    margin = _settling_margin(settling_margin)
-    extra = [_scenario(s, req.max_step) for s in scenarios]
-    sources = scenario_sources({sc.name: src for sc, src in zip(extra, scenarios, strict=True)})
-    executor = make_executor(jobs=jobs, scheduler=scheduler)
-    stopped = False
-    try:
-        kwargs: dict[str, Any] = dict(objective=objective, extra_scenarios=extra,
-                                      scenario_key="--scenario",
-                                      executor=executor, settling_margin=margin,
-                                      custom=custom)
-        if not json_out and sys.stderr.isatty():
-            from rich.progress import Progress
+    options = VerifyOptions.from_values(objective=objective, scenarios=scenarios, jobs=jobs,
+                                        scheduler=scheduler, settling_margin=settling_margin,
+                                        output=output, strict=strict, custom=custom)
+    if not json_out and sys.stderr.isatty():
+        from hydsize.report.progress import search_progress
 
-            with Progress(console=err_console, transient=True) as bar:
-                task = bar.add_task("searching", total=None)
-                n = [0, 0]
-                where = ["candidates"]
-
-                def tick(res: Any) -> None:
-                    n[0] += 1
-                    n[1] += res.status == "ok" and res.passed is not False
-                    bar.update(task, completed=n[0], description=(
-                        f"{where[0]}: {n[0]} simulations, {n[1]} passed"))
-
-                def stage(s: str) -> None:
-                    where[0] = s
-                    bar.update(task, description=f"{s}: {n[0]} simulations, {n[1]} passed")
-
-                result = verify_designs(req, cat, on_result=tick, on_stage=stage, **kwargs)
-        else:
-            result = verify_designs(req, cat, **kwargs)
-    except BatchInterrupted as exc:
-        stopped = True
-        stop_executor(executor)
-        err_console.print(f"[bold yellow]stopped:[/] {escape(str(exc))}; nothing written",
-                          soft_wrap=True)
-        raise typer.Exit(code=EXIT_INTERRUPTED) from None
-    finally:
-        if not stopped:
-            executor.shutdown(wait=False, cancel_futures=True)
-    best = result.best
-    # one verdict (issue 19): verified, and under --strict no unknown verdict of the best
-    # design's simulations
-    unknown = [] if best is None or not best.verified else sorted(
-        {f"{sc}.{n}" for sc, r in best.results.items() for n in r.unknown})
-    passed = verdict(bool(result.verified), unknown, strict)
-    if output is not None and best is not None and best.results:
-        write_design(output, best_design_document(best, result, req, raw, name, cat, sources))
-    if json_out:
-        sel = best.candidate.selection if best is not None else None
-        _print_json({
-            "requirements": name,
-            "sizing": sizing_to_json(sel.sizing) if sel else None,
-            "selection": sel.to_json() if sel else None,
-            "settings": sel.settings if sel else None,
-            "overrides": [list(o) for o in cat.overrides],
-            "design_file": str(output) if output and best is not None and best.results else None,
-            "passed": passed,
-            "unknown": unknown,
-            "strict": strict,
-            "verification": result.to_json(),
-        })
+        with search_progress(err_console) as (on_result, on_stage):
+            result = verify(requirements, cat, options, on_result=on_result,
+                            on_stage=on_stage)
     else:
-        out = _stdout()
-        _override_notes(cat, out)
-        render_search(result, out)
-        if output is not None and best is not None and best.results:
-            out.print(f"{'verified' if best.verified else 'nearest (NOT verified)'} design "
-                      f"written to {output}")
-        elif output is not None:
-            out.print(f"nothing written to {output}: no candidate design could be simulated")
-        out.print("verdict: " + ("PASS" if passed else "FAIL")
-                  + (" (unknown verdicts fail under --strict: " + ", ".join(unknown) + ")"
-                     if strict and unknown and result.verified else ""))
-    raise typer.Exit(code=EXIT_PASS if passed else EXIT_FAIL)
-
-
-def _settling_margin(text: str | None) -> float:
-    """--settling-margin: "50 %" or 0.5, within 0 … 90 %."""
-    from hydsize.search.controller import SETTLING_MARGIN
-    from hydsize.units import parse_quantity
-
-    if text is None:
-        return SETTLING_MARGIN
-    try:
-        m = float(text)
-    except ValueError:
-        m = parse_quantity(text, "1", key="--settling-margin", allow_zero=True)
-    if not 0.0 <= m <= 0.9:
-        raise InputError("outside the sensible range", key="--settling-margin", value=text,
-                         expected="a margin of 0 … 90 % of t_s, e.g. \"50 %\"")
-    return m
-
-
+        result = verify(requirements, cat, options)
+    if json_out:
+        _print_json(result.to_json())
+    else:
+        render_verify(result.search, cat, output, result.written is not None, _stdout(),
+                      passed=result.accepted, unknown=result.unknown, strict=strict)
+    raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)

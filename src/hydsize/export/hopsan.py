@@ -26,6 +26,10 @@ equilibrium``).  What a Hopsan component cannot represent exactly is a
 :class:`Difference`, written into the model's description and returned; a design option
 with no Hopsan equivalent at all is a difference of kind ``"no-equivalent"``.
 
+Building is pure: :func:`build_hopsan_model` returns the model and touches no file;
+:func:`hydsize.workflows.export.export` checks the output, builds and writes it (``hydsize
+export``, ``Design.export_hopsan``).
+
 Pressures are gauge (0 Pa = ambient), as in hydsize; Hopsan's components clamp pressures
 at 0 Pa.
 
@@ -44,11 +48,10 @@ import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
-from hydsize.atomic import write_text_atomic
 from hydsize.components.cylinder import FRICTION_POLYNOMIAL
 from hydsize.components.orifice import orifice_coefficient
 from hydsize.components.pump import CONTROL_COMPENSATED
@@ -81,9 +84,6 @@ from hydsize.simulation.states import (
     X_R,
     X_RV,
 )
-
-if TYPE_CHECKING:
-    from hydsize.io.design_file import LoadedDesign
 
 #: The library every component comes from, as the .hmf names it.
 LIBRARY = "HopsanDefaultComponentLibrary"
@@ -1163,7 +1163,7 @@ def build_hopsan_model(circuit: CircuitParameters, scenario: Scenario, *,
         When hydsize finds no pressurised equilibrium to start from.
     """
     if scenario.events:
-        raise InputError("a scenario with timed events cannot be exported", key="--scenario",
+        raise InputError("a scenario with timed events cannot be exported", key="scenario",
                          value=scenario.name,
                          expected="step, aileron or a CSV file time, position[, load]",
                          hint="Hopsan's default library has no counterpart of hydsize's "
@@ -1171,7 +1171,7 @@ def build_hopsan_model(circuit: CircuitParameters, scenario: Scenario, *,
     half = 0.5 * circuit.cylinder.stroke
     reach = float(np.abs(scenario.position).max())
     if reach > half:
-        raise InputError("the reference leaves the cylinder's stroke", key="--scenario",
+        raise InputError("the reference leaves the cylinder's stroke", key="scenario",
                          value=f"{scenario.name}: |x_ref| up to {reach * 1e3:g} mm",
                          expected=f"at most half the stroke ({half * 1e3:g} mm) from "
                                   "mid-stroke (simulation.cylinder.stroke)")
@@ -1195,7 +1195,7 @@ def build_hopsan_model(circuit: CircuitParameters, scenario: Scenario, *,
 EXPORT_SCENARIOS = tuple(PROFILES)
 
 
-def export_scenario(name: str, max_step: float, *, key: str = "--scenario") -> Scenario:
+def export_scenario(name: str, max_step: float, *, key: str = "scenario") -> Scenario:
     """The scenario ``name`` for an export: a reference profile (``step``, ``aileron``,
     ``aileron-full``) or a CSV file ``time, position[, load]`` with units in its header.
 
@@ -1211,53 +1211,3 @@ def export_scenario(name: str, max_step: float, *, key: str = "--scenario") -> S
                          hint="Failure scenarios and scenario TOML files carry timed events, "
                               "which the default library has no counterpart of")
     return scenario_named(name, max_step, key=key)
-
-
-def export_hopsan(circuit: CircuitParameters, scenario: Scenario, out: Path | str, *,
-                  source: str = "a hydsize design", strict: bool = False) -> HopsanExport:
-    """Build the Hopsan model (:func:`build_hopsan_model`) and write it to ``out`` atomically.
-
-    With ``strict``, a design option that has no Hopsan equivalent is an error
-    (:class:`InputError` naming it and what would have been chosen) and nothing is written.
-    An output path that cannot be written is an :class:`InputError`; the old file, if any,
-    is left as it was.
-    """
-    out = Path(out)
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():  # before the model is built: say so at once
-        raise InputError("the output folder does not exist", file=str(out),
-                         hint=f"Create {parent} first")
-    if out.is_dir():
-        raise InputError("is a folder, not a file", file=str(out), hint="Name a file to write")
-    exported = build_hopsan_model(circuit, scenario, source=source)
-    if strict and exported.no_equivalent:
-        first = exported.no_equivalent[0]
-        raise InputError(
-            f"{first.part} has no Hopsan equivalent (--strict): hydsize {first.hydsize}",
-            file=source, key=first.keys[0] if first.keys else None,
-            expected=f"a design Hopsan's default library represents; the export would use "
-                     f"{first.hopsan}",
-            hint=(f"{len(exported.no_equivalent) - 1} more: "
-                  + "; ".join(d.part for d in exported.no_equivalent[1:]) + ". "
-                  if len(exported.no_equivalent) > 1 else "")
-            + "Export without --strict to accept the replacement")
-    write_text_atomic(out, exported.xml)
-    return exported
-
-
-def export_design_hopsan(design: LoadedDesign, out: Path | str, *, scenario: str = "step",
-                         strict: bool = False, scenario_key: str = "--scenario"
-                         ) -> HopsanExport:
-    """``hydsize export DESIGN --hopsan OUT``: the design's circuit following ``scenario``
-    (:func:`export_scenario`) written to ``out`` (:func:`export_hopsan`).
-
-    Raises
-    ------
-    InputError
-        For a design whose simulation parameters are incomplete or out of range, a
-        scenario the export does not write, an output that cannot be written, or under
-        ``strict`` a part with no Hopsan equivalent; nothing is written.
-    """
-    circuit = design.circuit()
-    sc = export_scenario(scenario, design.requirements.max_step, key=scenario_key)
-    return export_hopsan(circuit, sc, out, source=design.file, strict=strict)

@@ -1,4 +1,5 @@
-"""Rich summary of a Hopsan export (:class:`~hydsize.export.hopsan.HopsanExport`)."""
+"""Rich summary of a Hopsan export (:class:`~hydsize.export.hopsan.HopsanExport`) and its
+warnings."""
 
 from __future__ import annotations
 
@@ -44,3 +45,11 @@ def render_hopsan_export(exported: HopsanExport, path: Path | str, console: Cons
                       f"{escape(d.hydsize)}; Hopsan {escape(d.hopsan)}", soft_wrap=True)
     console.print(f"run it: hopsancli -m {escape(str(path))} -s hmf --resultsCSVSort cols "
                   "--resultsFullCSV results.csv (docs/export.md)", soft_wrap=True)
+
+
+def render_no_equivalent(exported: HopsanExport, console: Console) -> None:
+    """One warning line per part with no Hopsan equivalent (stderr on the command line)."""
+    for d in exported.no_equivalent:
+        console.print(f"[bold yellow]warning:[/] {escape(d.part)} has no Hopsan "
+                      f"equivalent: hydsize {escape(d.hydsize)}; the model uses "
+                      f"{escape(d.hopsan)} (--strict makes this an error)", soft_wrap=True)

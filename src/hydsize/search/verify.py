@@ -457,7 +457,7 @@ def verify_designs(
         given twice or lasting longer than ``simulate`` allows.
     """
     t0 = time.perf_counter()
-    check_objective(objective)
+    objective = check_objective(objective).value
     step = step_scenario(req)
     names = [s.name for s in extra_scenarios]
     if len(set(names)) != len(names) or "step" in names:

@@ -115,7 +115,8 @@ class Event:
     text : str
         The event as written.
     file, key : str | None
-        Where it was written (a scenario file and ``events[2]``, or ``--event``), for
+        Where it was written (a scenario file and ``events[2]``, or ``event``: the CLI's
+        ``--event``), for
         messages; None when made in code.
     """
 
@@ -179,7 +180,7 @@ def _factor(body: str, key: str, file: str | None, kind: str) -> float:
     return f
 
 
-def parse_event(text: str, *, key: str = "--event", file: str | None = None) -> Event:
+def parse_event(text: str, *, key: str = "event", file: str | None = None) -> Event:
     """Read one event string (module docstring); InputError naming ``key`` when wrong."""
     if not isinstance(text, str):
         raise InputError("an event must be a string", file=file, key=key, value=text,
@@ -241,7 +242,7 @@ def parse_event(text: str, *, key: str = "--event", file: str | None = None) -> 
     return Event(kind, float(t0), float(t1), float(value), s, file=file, key=key)
 
 
-def parse_events(texts: Iterable[str], *, key: str = "--event",
+def parse_events(texts: Iterable[str], *, key: str = "event",
                  file: str | None = None) -> tuple[Event, ...]:
     """Several events (sorted by time, stable)."""
     evs = [parse_event(t, key=f"{key}[{i}]" if file else key, file=file)
@@ -249,7 +250,7 @@ def parse_events(texts: Iterable[str], *, key: str = "--event",
     return tuple(sorted(evs, key=lambda e: e.time))
 
 
-def check_times(events: Sequence[Event], duration: float, *, key: str = "--event",
+def check_times(events: Sequence[Event], duration: float, *, key: str = "event",
                 file: str | None = None) -> None:
     """InputError for an event outside 0 ≤ t ≤ duration."""
     for ev in events:
@@ -268,7 +269,7 @@ def _where(ev: Event, key: str, file: str | None) -> tuple[str | None, str]:
     return (ev.file if ev.key else file), (ev.key or key)
 
 
-def check_sequence(events: Sequence[Event], *, key: str = "--event",
+def check_sequence(events: Sequence[Event], *, key: str = "event",
                    file: str | None = None) -> None:
     """The events make sense in time order (module docstring): a ``pump-start`` only on a
     stopped pump, a ``pump-stop`` only on a running one, and no two events of one
@@ -294,7 +295,7 @@ def check_sequence(events: Sequence[Event], *, key: str = "--event",
                                                    f"{last.time:g} s: {last.text!r})"
                                                    if last is not None else
                                                    " (the pump runs from t = 0)"),
-                hint="To start from rest, simulate with --initial startup")
+                hint="To start from rest, simulate with `initial` startup")
         if ev.kind == "pump-stop" and not running:
             assert last is not None
             raise InputError("pump-stop on a stopped pump", file=f, key=k, value=ev.text,
@@ -315,7 +316,7 @@ def check_sequence(events: Sequence[Event], *, key: str = "--event",
 
 
 def check_applicable(events: Sequence[Event], params: CircuitParameters, *,
-                     key: str = "--event",
+                     key: str = "event",
                      file: str | None = None) -> None:
     """Each event acts on something the circuit ``params`` has (module docstring).
 

@@ -47,8 +47,9 @@ RANGE_DISTRIBUTIONS = ("uniform", "log-uniform")
 TOLERANCE_DISTRIBUTIONS = ("uniform", "normal")
 #: Keys of one ``[vary]`` entry table (how an unquoted dotted key's nested tables end).
 ENTRY_KEYS = ("low", "high", "steps", "factor", "nominal", "tolerance", "distribution")
-#: Where ``--vary`` entries come from, in messages.
-VARY_OPTION = "--vary"
+#: Where entries of the short form come from, in messages: the library key ``vary`` (the
+#: CLI's ``--vary``, hydsize.errors.renamed_message).
+VARY_OPTION = "vary"
 #: A normal tolerance is a ±3σ band: 99.73 % of the samples fall inside it (hydsize choice,
 #: the usual reading of a ± tolerance in tolerance stack-up analysis).
 NORMAL_TOLERANCE_SIGMAS = 3.0
@@ -77,7 +78,7 @@ class Varied:
     tolerance: float = math.nan   # absolute, SI [unit]
     #: The option names of a choice parameter (``values`` are their indices), else empty.
     choices: tuple[str, ...] = ()
-    #: Where the entry was written: the spec file, or ``--vary`` (for messages).
+    #: Where the entry was written: the spec file, or ``vary`` (for messages).
     source: str = ""
 
     @property
@@ -421,7 +422,7 @@ def _dash_hint(text: str, rhs: str) -> None:
             continue  # a minus sign or an exponent, not a range between two quantities
         name = unicodedata.name(c, "dash")
         raise InputError(f"the range separator is the character U+{ord(c):04X} {name}, "
-                         "which --vary does not read as a range", key=VARY_OPTION, value=text,
+                         "which `vary` does not read as a range", key=VARY_OPTION, value=text,
                          expected='LOW..HIGH with two dots, e.g. '
                                   f'"{head.strip()}..{tail.strip()}"')
 
@@ -436,7 +437,7 @@ def parse_vary_option(text: str) -> tuple[str, Any]:
     key, sep, rhs = text.partition("=")
     key, rhs = key.strip(), rhs.strip()
     if not sep or not key or not rhs:
-        raise InputError("cannot read --vary", key="--vary", value=text,
+        raise InputError("cannot read `vary`", key="vary", value=text,
                          expected='KEY=LOW..HIGH[:STEPS], KEY=A,B,C, KEY=xLOW..xHIGH or '
                                   'KEY=NOMINAL+-TOL, e.g. "simulation.fluid.bulk_modulus=1.0 GPa..1.6 GPa"')
     steps: int | None = None
@@ -445,7 +446,7 @@ def parse_vary_option(text: str) -> tuple[str, Any]:
         try:
             steps = int(st)
         except ValueError:
-            raise InputError("steps after ':' must be a whole number", key="--vary",
+            raise InputError("steps after ':' must be a whole number", key="vary",
                              value=text) from None
     if "," not in rhs:
         _dash_hint(text, rhs)
@@ -460,14 +461,14 @@ def parse_vary_option(text: str) -> tuple[str, Any]:
             try:
                 entry = {"factor": [float(lo[1:]), float(hi[1:])]}
             except ValueError:
-                raise InputError("a factor range is xLOW..xHIGH with numbers", key="--vary",
+                raise InputError("a factor range is xLOW..xHIGH with numbers", key="vary",
                                  value=text) from None
         else:
             entry = {"low": lo, "high": hi}
     else:
         items = [s.strip() for s in rhs.split(",") if s.strip()]
         if steps is not None:
-            raise InputError("steps apply to a range, not to a list", key="--vary", value=text)
+            raise InputError("steps apply to a range, not to a list", key="vary", value=text)
         return key, items
     if steps is not None:
         entry["steps"] = steps
@@ -475,7 +476,8 @@ def parse_vary_option(text: str) -> tuple[str, Any]:
 
 
 def merge_vary(spec: SweepSpec, options: Sequence[str]) -> SweepSpec:
-    """The spec with ``--vary`` entries added (an entry for the same key replaces it)."""
+    """The spec with ``vary`` entries in the short form added (an entry for the same key
+    replaces it; the CLI's ``--vary``)."""
     if not options:
         return spec
     items = {v.key: v for v in spec.vary}
@@ -491,7 +493,7 @@ def check_plan(spec: SweepSpec) -> None:
     file = spec.file
     if not spec.vary:
         raise InputError("nothing is varied", file=file, key="vary",
-                         expected='at least one [vary] entry or --vary "KEY=LOW..HIGH"')
+                         expected='at least one [vary] entry or `vary` "KEY=LOW..HIGH"')
     if spec.method == "grid":
         for v in spec.vary:
             if v.kind != VALUES and v.steps is None:

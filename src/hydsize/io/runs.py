@@ -1,4 +1,5 @@
-"""The results table of a sweep on disk: ``runs.csv`` streamed row by row (docs/sweep.md §3).
+"""The results table of a sweep (or any batch) on disk: ``runs.csv`` streamed row by row
+(docs/sweep.md §3).
 
 One row per run: ``run_id``, ``tag``, every varied value in SI with its unit in the header
 (``simulation.fluid.bulk_modulus [Pa]``), ``status``, ``passed``, every scalar metric
@@ -120,7 +121,7 @@ def read_results(path: Path, columns: Columns) -> list[RunResult]:
     rows = list(csv.reader(io.StringIO(text)))
     if not rows or rows[0] != columns.header():
         raise InputError("the results file does not match this sweep's columns", file=str(path),
-                         hint="Resume with the same design, spec and --vary, or start a new "
+                         hint="Resume with the same design, spec and `vary`, or start a new "
                               "folder")
     width = len(rows[0])
     out: dict[int, RunResult] = {}

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
 
 from rich.console import Console
 from rich.markup import escape
@@ -166,6 +169,28 @@ def counts_text(result: SearchResult) -> str:
         parts.append(f"stopped at the cap of simulated designs, {c.get('not_reached', 0)} "
                      "not reached")
     return ", ".join(parts) + " (docs/verify.md §3)"
+
+
+def render_verify(result: SearchResult, catalog: Any, output: Path | None, written: bool,
+                  console: Console, *, passed: bool | None = None,
+                  unknown: Sequence[str] = (), strict: bool = False) -> None:
+    """``hydsize size --verify``: the search, what was written to ``output`` and the one
+    verdict ``passed`` (default: a design verifies; ``unknown`` the best design's unknown
+    verdicts, which fail under ``strict``)."""
+    from hydsize.report.verdict import render_overrides
+
+    render_overrides(catalog, console)
+    render_search(result, console)
+    best = result.best
+    if written and best is not None:
+        console.print(f"{'verified' if best.verified else 'nearest (NOT verified)'} design "
+                      f"written to {output}")
+    elif output is not None:
+        console.print(f"nothing written to {output}: no candidate design could be simulated")
+    ok = bool(result.verified) if passed is None else passed
+    console.print("verdict: " + ("PASS" if ok else "FAIL")
+                  + (" (unknown verdicts fail under --strict: " + ", ".join(unknown) + ")"
+                     if strict and unknown and result.verified else ""))
 
 
 def _settling_cell(o: DesignOutcome, target: float) -> str:
