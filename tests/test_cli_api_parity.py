@@ -77,13 +77,16 @@ def test_example(tmp_path: Path) -> None:
 # ----------------------------------------------------------------------------- size
 
 def test_size(tmp_path: Path) -> None:
-    r = cli("size", "--example", "thesis", "--json")
-    assert r.exit_code == 1  # the bundled reservoir fails its rating (README)
-    doc = json.loads(r.stdout)
-    design = hydsize.size(hydsize.example("thesis"))
-    assert json.loads(json.dumps(design.to_json(), default=str)) == {
-        k: v for k, v in doc.items() if k not in ("unknown", "strict")}
-    assert design.passed is doc["passed"] is False
+    # by default the reservoir no catalogue part fills is designed to specification (exit 0);
+    # catalogue parts only, the bundled reservoir fails its rating (README): exit 1
+    for args, custom, code in (((), True, 0), (("--no-custom",), False, 1)):
+        r = cli("size", "--example", "thesis", "--json", *args)
+        assert r.exit_code == code
+        doc = json.loads(r.stdout)
+        design = hydsize.size(hydsize.example("thesis"), custom=custom)
+        assert json.loads(json.dumps(design.to_json(), default=str)) == {
+            k: v for k, v in doc.items() if k not in ("unknown", "strict")}
+        assert design.passed is doc["passed"] is (code == 0)
     bad = tmp_path / "req.toml"
     tables = hydsize.example("thesis").tables
     tables["motion"]["settling_time"] = "0 s"
