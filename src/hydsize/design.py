@@ -26,6 +26,7 @@ from hydsize.fluid import Fluid, fluid_properties, known_fluid
 from hydsize.requirements import Requirements
 from hydsize.simulation.parameters import (
     FLUID_METADATA,
+    LOAD_RETRACTION_OPPOSED,
     CircuitParameters,
     circuit_from_sections,
     default_plausible,
@@ -266,7 +267,7 @@ def assemble_circuit(
             f"part {cyl.id}: φ = A_A/A_B, full bore over annulus (bore and rod: "
             f"{cyl.field_source('bore')}; {cyl.field_source('rod')})")
     if req.retraction_force is not None:
-        put("load", "retraction", 1.0, "requirements load.retraction_force: the load "
+        put("load", "retraction", LOAD_RETRACTION_OPPOSED, "requirements load.retraction_force: the load "
             "opposes every move (F_L out, F_R in)")
         put("load", "retraction_force", req.retraction_force,
             "requirements load.retraction_force")

@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass, field, fields
 
 from hydsize.components.cylinder import CYLINDER_TYPES, MAX_AREA_RATIO
-from hydsize.components.pump import CONTROL_OPTIONS, RELIEF_MARGIN
+from hydsize.components.pump import CONTROL_COMPENSATED, CONTROL_OPTIONS, RELIEF_MARGIN
 from hydsize.errors import ParameterError
 from hydsize.fluid import Fluid
 
@@ -226,7 +226,8 @@ class Requirements:
             raise ParameterError(
                 f"pump_control = {self.pump_control!r} is not one of "
                 + ", ".join(repr(c) for c in CONTROL_OPTIONS))
-        if (self.pump_control == CONTROL_OPTIONS[1] and self.relief_setting is not None
+        if (self.pump_control == CONTROL_OPTIONS[int(CONTROL_COMPENSATED)]
+                and self.relief_setting is not None
                 and self.relief_setting < (1.0 + RELIEF_MARGIN) * self.supply_pressure):
             raise ParameterError(
                 f"relief_setting = {self.relief_setting / 1e5:.4g} bar is too low for a "
@@ -278,7 +279,7 @@ class Requirements:
         (fixed pump) or ``supply_pressure`` × (1 + ``RELIEF_MARGIN``) (compensated pump)."""
         if self.relief_setting is not None:
             return self.relief_setting
-        if self.pump_control == CONTROL_OPTIONS[1]:
+        if self.pump_control == CONTROL_OPTIONS[int(CONTROL_COMPENSATED)]:
             return (1.0 + RELIEF_MARGIN) * self.supply_pressure
         return self.supply_pressure
 

@@ -42,6 +42,8 @@ from hydsize.components.orifice import smoothstep, smoothstep_slope
 
 #: ``oil_compressibility`` options.
 OIL_COMPRESSIBILITY_OPTIONS = ("off", "on")
+OIL_COMPRESSIBILITY_OFF = float(OIL_COMPRESSIBILITY_OPTIONS.index("off"))
+OIL_COMPRESSIBILITY_ON = float(OIL_COMPRESSIBILITY_OPTIONS.index("on"))
 
 
 @dataclass(frozen=True)

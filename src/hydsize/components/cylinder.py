@@ -186,16 +186,16 @@ def polynomial_friction_force(velocity: float, blend_velocity: float) -> float:
 
 
 @kernel
-def friction_force(velocity: float, model: float, viscous_coefficient: float,
+def friction_force(velocity: float, friction_model: float, viscous_coefficient: float,
                    blend_velocity: float) -> float:
-    """Return the friction force [N] of the selected ``model`` (0 viscous, 1 polynomial).
+    """Return the friction force [N] of the selected ``friction_model`` (0 viscous, 1 polynomial).
 
     Parameters
     ----------
     velocity : float
         Piston velocity v [m/s].
-    model : float
-        0: viscous (3.6); 1: the thesis polynomial (Table 3.1).
+    friction_model : float
+        FRICTION_VISCOUS (3.6) or FRICTION_POLYNOMIAL (Table 3.1).
     viscous_coefficient : float
         f_v [N·s/m].
     blend_velocity : float
@@ -206,7 +206,7 @@ def friction_force(velocity: float, model: float, viscous_coefficient: float,
     float
         F_fr [N].
     """
-    if model == 1.0:
+    if friction_model == FRICTION_POLYNOMIAL:
         return polynomial_friction_force(velocity, blend_velocity)
     return viscous_friction_force(velocity, viscous_coefficient)
 
@@ -300,7 +300,7 @@ def piston_acceleration(p_a: float, p_b: float, area_a: float, area_b: float,
 
 
 @kernel
-def friction_slope(velocity: float, model: float, viscous_coefficient: float,
+def friction_slope(velocity: float, friction_model: float, viscous_coefficient: float,
                    blend_velocity: float) -> float:
     """Return dF_fr/dv [N·s/m] of :func:`friction_force`.
 
@@ -312,8 +312,8 @@ def friction_slope(velocity: float, model: float, viscous_coefficient: float,
     ----------
     velocity : float
         Piston velocity v [m/s].
-    model : float
-        0: viscous; 1: the thesis polynomial.
+    friction_model : float
+        FRICTION_VISCOUS or FRICTION_POLYNOMIAL.
     viscous_coefficient : float
         f_v [N·s/m].
     blend_velocity : float
@@ -324,7 +324,7 @@ def friction_slope(velocity: float, model: float, viscous_coefficient: float,
     float
         dF_fr/dv [N·s/m].
     """
-    if model != 1.0:
+    if friction_model != FRICTION_POLYNOMIAL:
         return viscous_coefficient
     v = velocity
     f_adv = ((6.511e4 * v + 1.298e3) * v + 1.047e3) * v + 1.498e3

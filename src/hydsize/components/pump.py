@@ -34,7 +34,8 @@ from hydsize.components.orifice import smoothstep, smoothstep_slope
 
 #: ``control`` options.
 CONTROL_OPTIONS = ("fixed", "pressure-compensated")
-CONTROL_COMPENSATED = 1.0
+CONTROL_FIXED = float(CONTROL_OPTIONS.index("fixed"))
+CONTROL_COMPENSATED = float(CONTROL_OPTIONS.index("pressure-compensated"))
 #: The relief valve's margin above the compensator setting when the pump is pressure
 #: compensated: the relief is then a safety valve (hydsize choice, docs/simulation.md).
 RELIEF_MARGIN = 0.10
@@ -43,6 +44,8 @@ RELIEF_MARGIN = 0.10
 PUMP_LEAKAGE_REFERENCE_VISCOSITY = 46.0e-6
 #: ``ripple`` options.
 RIPPLE_OPTIONS = ("off", "thesis")
+RIPPLE_OFF = float(RIPPLE_OPTIONS.index("off"))
+RIPPLE_THESIS = float(RIPPLE_OPTIONS.index("thesis"))
 #: Relative amplitude of the thesis's chamber-volume variation V_P0 (1 ± 0.95 sin ω t)
 #: ((3.19)–(3.21), docs/model.md §2 item 5).
 THESIS_RIPPLE_AMPLITUDE = 0.95

@@ -66,12 +66,16 @@ if TYPE_CHECKING:  # NumPy only where calibrate() needs it: `hydsize size` does 
 
 #: ``area_law`` options, in the order of their stored float index.
 AREA_LAWS = ("seat", "thesis")
-AREA_SEAT = 0.0
-AREA_THESIS = 1.0
+AREA_SEAT = float(AREA_LAWS.index("seat"))
+AREA_THESIS = float(AREA_LAWS.index("thesis"))
 #: ``flow_force`` options.
 FLOW_FORCE_OPTIONS = ("off", "on")
+FLOW_FORCE_OFF = float(FLOW_FORCE_OPTIONS.index("off"))
+FLOW_FORCE_ON = float(FLOW_FORCE_OPTIONS.index("on"))
 #: ``spring_chamber`` options: what pressure acts on the back of the poppet.
 SPRING_CHAMBER_OPTIONS = ("vented", "tank")
+SPRING_CHAMBER_VENTED = float(SPRING_CHAMBER_OPTIONS.index("vented"))
+SPRING_CHAMBER_TANK = float(SPRING_CHAMBER_OPTIONS.index("tank"))
 
 
 @dataclass(frozen=True)
@@ -499,7 +503,12 @@ def jet_discharge_coefficient(rv: ReliefValveParameters, discharge_coefficient: 
     float
         κ c_d [-], or 0.
     """
-    return rv.flow_force_coefficient * discharge_coefficient if rv.flow_force == 1.0 else 0.0
+    return rv.flow_force_coefficient * discharge_coefficient if rv.flow_force == FLOW_FORCE_ON else 0.0
+
+
+def _spring_chamber_pressure(rv: ReliefValveParameters, outlet_pressure: float) -> float:
+    """Return the pressure on the back of the poppet: p_T when the spring chamber drains to it."""
+    return outlet_pressure if rv.spring_chamber == SPRING_CHAMBER_TANK else 0.0
 
 
 def _jet(rv: ReliefValveParameters, x: float, discharge_coefficient: float) -> float:
@@ -554,7 +563,7 @@ def static_state(rv: ReliefValveParameters, opening: float, discharge_coefficien
             f"relief valve: at an opening of {opening * 1e3:.3g} mm the flow force exceeds the "
             "pressure force; the poppet cannot be held open there")
     p_rv = (rv.spring_stiffness * (opening + rv.spring_precompression)
-            - j * back_pressure + rv.spring_chamber * back_pressure * ap) / (ap - j)
+            - j * back_pressure + _spring_chamber_pressure(rv, back_pressure) * ap) / (ap - j)
     at = float(throttle_area(opening, rv.seat_diameter, rv.cone_angle))
     q = discharge_coefficient * at * math.sqrt(2.0 * max(p_rv - back_pressure, 0.0) / density)
     return p_rv, q
@@ -645,7 +654,7 @@ def static_pressure(rv: ReliefValveParameters, flow: float, discharge_coefficien
     application in aircraft*, UFSC, 2024, eqs. (3.26), (3.28), (3.30).
     """
     if flow <= 0.0:
-        return rv.cracking_pressure + rv.spring_chamber * back_pressure
+        return rv.cracking_pressure + _spring_chamber_pressure(rv, back_pressure)
     x = static_opening(rv, flow, discharge_coefficient, density, back_pressure)
     p_rv, _ = static_state(rv, x, discharge_coefficient, density, back_pressure)
     return p_rv + 0.5 * density * (flow / (discharge_coefficient * rv.inlet_orifice_area))**2
@@ -736,7 +745,7 @@ def calibrate(rv: ReliefValveParameters, points: tuple[tuple[float, float], ...]
                 f"{key}: the point ({q * 6e4:.4g} L/min, {p / 1e5:.4g} bar) is at or below the "
                 f"cracking pressure {crack / 1e5:.4g} bar; a relief valve passing flow sits "
                 "above its cracking pressure")
-    fit_kappa = rv.flow_force == 1.0 and len(above) >= 2
+    fit_kappa = rv.flow_force == FLOW_FORCE_ON and len(above) >= 2
     (k_lo, k_hi), (c_lo, c_hi) = FIT_SPRING_RANGE, FIT_FLOW_FORCE_RANGE
 
     def valve(z: np.ndarray) -> ReliefValveParameters:
@@ -774,11 +783,11 @@ def calibrate(rv: ReliefValveParameters, points: tuple[tuple[float, float], ...]
                     else "")
                  + f", with area law {law!r} and the flow force "
                  + ("on" + ("" if fit_kappa else f" at κ = {rv.flow_force_coefficient:g}")
-                    if rv.flow_force == 1.0 else "off"))
+                    if rv.flow_force == FLOW_FORCE_ON else "off"))
         other = []
         if rv.area_law == AREA_THESIS:
             other.append('area_law = "seat" (the shrinking-area law (3.27) rises steeply)')
-        if rv.flow_force == 1.0:
+        if rv.flow_force == FLOW_FORCE_ON:
             other.append('flow_force = "off"')
             if not fit_kappa:
                 other.append("a second point above cracking, so that κ is fitted too")

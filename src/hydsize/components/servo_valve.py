@@ -51,7 +51,8 @@ MOOG_RATED_PRESSURE_DROP = 1000.0 * 6894.757293168361
 LEAKAGE_TEST_PRESSURE = 21e6
 #: ``internal_leakage_law`` options.
 LEAKAGE_LAWS = ("laminar", "orifice")
-LEAKAGE_LAMINAR = 0.0
+LEAKAGE_LAMINAR = float(LEAKAGE_LAWS.index("laminar"))
+LEAKAGE_ORIFICE = float(LEAKAGE_LAWS.index("orifice"))
 #: Reference viscosity of the leakage data [m²/s]: 46 mm²/s, an ISO VG 46 test oil at 40 °C
 #: (ISO 3448 grade mid-point).  ISO 10770-1 fixes the test fluid in its standard test
 #: conditions (§5); those values were not reachable in a public copy, and the thesis does

@@ -52,16 +52,22 @@ from typing import Any
 
 import numpy as np
 
+from hydsize.components.accumulator import OIL_COMPRESSIBILITY_ON
 from hydsize.components.cylinder import FRICTION_POLYNOMIAL
 from hydsize.components.orifice import orifice_coefficient
-from hydsize.components.pump import CONTROL_COMPENSATED
-from hydsize.components.relief_valve import AREA_THESIS, throttle_area
+from hydsize.components.pump import CONTROL_COMPENSATED, RIPPLE_THESIS
+from hydsize.components.relief_valve import (
+    AREA_THESIS,
+    FLOW_FORCE_ON,
+    SPRING_CHAMBER_TANK,
+    throttle_area,
+)
 from hydsize.components.reservoir import seal_coulomb_force
 from hydsize.components.servo_valve import LEAKAGE_LAMINAR
 from hydsize.errors import InputError
 from hydsize.fluid import laminar_viscosity_factor
 from hydsize.simulation import model
-from hydsize.simulation.parameters import CircuitParameters
+from hydsize.simulation.parameters import LOAD_RETRACTION_OPPOSED, CircuitParameters
 from hydsize.simulation.run import ScenarioArrays, equilibrium_state
 from hydsize.simulation.scenario_names import PROFILES
 from hydsize.simulation.scenarios import STEP, Scenario, scenario_named
@@ -510,7 +516,7 @@ def relief_stream_angle(circuit: CircuitParameters) -> tuple[float, bool]:
     without the flow force (cos φ = 0), arccos(κ cos(α/2)) with it; exact is False when
     κ cos(α/2) > 1 (no angle gives it: φ = α/2, κ = 1, is used)."""
     rv = circuit.relief_valve
-    if rv.flow_force != 1.0:
+    if rv.flow_force != FLOW_FORCE_ON:
         return 0.5 * math.pi, True
     c = rv.flow_force_coefficient * math.cos(0.5 * rv.cone_angle)
     if c > 1.0:
@@ -685,12 +691,12 @@ def _build(circuit: CircuitParameters, scenario: Scenario, y: np.ndarray,
     # k_f x = 2 C_q w x Δp cos φ: φ = α/2 with the flow force, π/2 (cos φ = 0) without
     phi, _ = relief_stream_angle(circuit)
     frac = relief_width(circuit, float(y[X_RV])) / (math.pi * rv.seat_diameter * math.sin(phi))
-    p_ref = rv.cracking_pressure - (0.0 if rv.spring_chamber == 1.0 else float(y[P_T]))
+    p_ref = rv.cracking_pressure - (0.0 if rv.spring_chamber == SPRING_CHAMBER_TANK else float(y[P_T]))
     b.add("Relief_valve", "HydraulicPressureReliefValveG",
           "relief valve poppet: B_v ẋ + k_s x = A_v (p_rv − p_T − p_ref), x in 0 … X_vmax",
           (2700, 2400),
           _p("pref#Value", p_ref, "Pa", "simulation.relief_valve.cracking_pressure"
-             + ("" if rv.spring_chamber == 1.0 else " − hold p_T (vented spring chamber)")),
+             + ("" if rv.spring_chamber == SPRING_CHAMBER_TANK else " − hold p_T (vented spring chamber)")),
           _p("rho#Value", rho, "kg/m^3", "simulation.fluid.density"),
           _p("visc#Value", f.kinematic_viscosity * rho, "Pa*s",
              "simulation.fluid.kinematic_viscosity × density"),
@@ -914,7 +920,7 @@ def _differences(circuit: CircuitParameters, y: np.ndarray) -> tuple[Difference,
     p_s, p_t = float(y[P_S]), float(y[P_T])
 
     # --- options with no Hopsan equivalent -----------------------------------------------
-    if circuit.load.retraction == 1.0:
+    if circuit.load.retraction == LOAD_RETRACTION_OPPOSED:
         add(Difference("retraction load", "switches the load with the reference's direction: "
                        f"F_L = {circuit.load.external_force:g} N after an extending move, "
                        f"−F_R = −{circuit.load.retraction_force:g} N after a retracting one "
@@ -933,7 +939,7 @@ def _differences(circuit: CircuitParameters, y: np.ndarray) -> tuple[Difference,
                        f"viscous friction B_p = {c.viscous_friction:g} N·s/m "
                        "(simulation.cylinder.viscous_friction) in HydraulicSymmetricCylinderC",
                        NO_EQUIVALENT, ("simulation.cylinder.friction_model",)))
-    if pu.ripple == 1.0:
+    if pu.ripple == RIPPLE_THESIS:
         add(Difference("pump", "varies the chamber volumes V_P0 (1 ± 0.95 sin 2πnt) (ripple "
                        "\"thesis\")", "constant chamber volumes (ripple \"off\")", NO_EQUIVALENT,
                        ("simulation.pump.ripple",)))
@@ -943,7 +949,7 @@ def _differences(circuit: CircuitParameters, y: np.ndarray) -> tuple[Difference,
                        f"{pu.compensator_band / 1e5:.3g} bar)",
                        "HydraulicFixedDisplacementPump at full displacement; the relief valve "
                        "alone limits p_S", NO_EQUIVALENT, ("simulation.pump.control",)))
-    if a.oil_compressibility == 1.0:
+    if a.oil_compressibility == OIL_COMPRESSIBILITY_ON:
         add(Difference("accumulator", "compresses the oil held in the accumulator (3.15)",
                        "HydraulicAckumulator holds incompressible oil", NO_EQUIVALENT,
                        ("simulation.accumulator.oil_compressibility",)))
@@ -976,7 +982,7 @@ def _differences(circuit: CircuitParameters, y: np.ndarray) -> tuple[Difference,
                    "π x sin(α/2) (d − x sin(α/2) cos(α/2))",
                    f"an area linear in the lift, w·x with {rule}",
                    keys=("simulation.relief_valve.cone_angle",)))
-    if rv.spring_chamber != 1.0:
+    if rv.spring_chamber != SPRING_CHAMBER_TANK:
         add(Difference("relief valve reference", "balances p_rv against the vented spring "
                        f"(cracking at p_rv = {rv.cracking_pressure / 1e5:.4g} bar gauge)",
                        "HydraulicPressureReliefValveG references p1 − p2 = p_rv − p_T: "
@@ -984,7 +990,7 @@ def _differences(circuit: CircuitParameters, y: np.ndarray) -> tuple[Difference,
                        f"bar, exact at the hold, off by p_T − {p_t / 1e5:.4g} bar elsewhere",
                        keys=("simulation.relief_valve.spring_chamber",
                              "simulation.relief_valve.cracking_pressure")))
-    if rv.flow_force == 1.0:
+    if rv.flow_force == FLOW_FORCE_ON:
         phi, exact = relief_stream_angle(circuit)
         kappa = rv.flow_force_coefficient
         if exact:

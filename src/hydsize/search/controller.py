@@ -46,7 +46,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from hydsize.simulation.metrics import SETTLING_BAND
-from hydsize.simulation.parameters import CircuitParameters
+from hydsize.simulation.parameters import LOAD_RETRACTION_OPPOSED, CircuitParameters
 from hydsize.sizing import (
     hydraulic_natural_frequency_min,
     meter_in_pressure_drop,
@@ -129,7 +129,7 @@ def gain_rule(params: CircuitParameters, step: float, settling_time: float,
     edges = sv.edge_coefficients(fl.kinematic_viscosity)
     k_a, k_b = edges.edge_a, edges.edge_b
     f_ext = params.load.external_force
-    f_ret = (params.load.retraction_force if params.load.retraction == 1.0
+    f_ret = (params.load.retraction_force if params.load.retraction == LOAD_RETRACTION_OPPOSED
              else -params.load.external_force)
     b = cyl.viscous_friction
     v_ext = _slew_speed(k_a, p_s, f_ext, b, area_a, area_b, r)

@@ -422,7 +422,7 @@ def jacobian_analytic(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: 
     qa_ps = a_or * g_or  # ∂q_acc/∂p_S
     qa_v = -a_or * g_or * k_pg + a_v  # ∂q_acc/∂V_acc
     comp_ps, comp_v = 0.0, 0.0
-    if q[K_ACC_OIL_COMP] == 1.0:  # (3.15): dV_acc/dt = q_acc/(1 + V_acc k_g/β)
+    if q[K_ACC_OIL_COMP] == acc.OIL_COMPRESSIBILITY_ON:  # (3.15): dV_acc/dt = q_acc/(1 + V_acc k_g/β)
         k_gas = acc.gas_stiffness(v_acc, q[K_ACC_V0], p_gas, q[K_ACC_GAMMA], amb)
         dk = acc.gas_stiffness_slope(v_acc, q[K_ACC_V0], p_gas, q[K_ACC_GAMMA], amb)
         den = 1.0 + v_acc * k_gas / beta
@@ -455,15 +455,15 @@ def jacobian_analytic(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: 
     m_rv = q[K_RV_MASS]
     jet = rlf.jet_force_factor(x_rv, d_rv, alpha, q[K_RV_JET_CD])
     d_jet = rlf.jet_force_factor_slope(x_rv, d_rv, alpha, q[K_RV_JET_CD])
-    back = q[K_RV_SPRING_CHAMBER]
+    tank = q[K_RV_SPRING_CHAMBER] == rlf.SPRING_CHAMBER_TANK  # p_T on the poppet's back
     a_prv, a_pt, a_back, a_x, a_v_rv = rlf.poppet_acceleration_partials(
-        p_rv, p_t, back * p_t, x_rv, d_rv, alpha, q[K_RV_AREA_LAW], jet, d_jet, q[K_RV_K],
+        p_rv, p_t, p_t if tank else 0.0, x_rv, d_rv, alpha, q[K_RV_AREA_LAW], jet, d_jet, q[K_RV_K],
         q[K_RV_B], m_rv)
     c_seat = 2.0 * q[K_STOP_ZETA] * math.sqrt(q[K_SEAT_K] * m_rv)
     seat_x, seat_v = ori.contact_force_partials(-x_rv, -v_rv, q[K_SEAT_K], c_seat,
                                                 q[K_STOP_DEPTH])
     jac[V_RV, P_RV] = a_prv
-    jac[V_RV, P_T] = a_pt + back * a_back
+    jac[V_RV, P_T] = a_pt + a_back if tank else a_pt
     jac[V_RV, X_RV] = a_x - seat_x / m_rv
     jac[V_RV, V_RV] = a_v_rv - seat_v / m_rv
 

@@ -35,7 +35,7 @@ from hydsize.components._kernel import kernel
 from hydsize.components.reservoir import damping_coefficient
 from hydsize.fluid import laminar_viscosity_factor
 from hydsize.simulation import events as ev
-from hydsize.simulation.parameters import CircuitParameters
+from hydsize.simulation.parameters import LOAD_RETRACTION_OPPOSED, CircuitParameters
 from hydsize.simulation.states import (
     DU_C,
     E_INT,
@@ -299,7 +299,7 @@ def pack_parameters(p: CircuitParameters, *, startup: bool, load_force: float,
     sigma0 = sl.contact_stiffness(reservoir_reference_breakaway(p), se.presliding_displacement)
     q[K_R_SIGMA0] = sigma0
     q[K_R_SIGMA1] = sl.contact_damping(sigma0, r.piston_mass)
-    q[K_PUMP_RIPPLE] = pmp.THESIS_RIPPLE_AMPLITUDE if pu.ripple == 1.0 else 0.0
+    q[K_PUMP_RIPPLE] = pmp.THESIS_RIPPLE_AMPLITUDE if pu.ripple == pmp.RIPPLE_THESIS else 0.0
     q[K_PUMP_V0] = pu.chamber_volume
     q[K_PUMP_CONTROL] = pu.control
     q[K_PUMP_PC] = pu.compensator_setting
@@ -466,7 +466,7 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
     p_rv, x_rv, v_rv, p_in, p_out = y[P_RV], y[X_RV], y[V_RV], y[P_IN], y[P_OUT]
     v_acc = y[V_ACC]
     f_load0 = load_at(t, lt, lf, q[K_LOAD_CONST])
-    if q[K_LOAD_MODE] == 1.0 and lt.shape[0] == 0 and last_move(t, t_seg, rt, rx, kind) < 0.0:
+    if q[K_LOAD_MODE] == LOAD_RETRACTION_OPPOSED and lt.shape[0] == 0 and last_move(t, t_seg, rt, rx, kind) < 0.0:
         f_load0 = -q[K_LOAD_RET]  # the load opposes the retracting move (docs/model.md §3.1)
     ev_speed, ev_r_suc, ev_valve, ev_pump, rv_x0, k_ext, f_load = event_terms(
         t, t_seg, q, q[K_RV_X0], f_load0)
@@ -532,7 +532,7 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
                              q[K_P_AMB])
     q_acc = acc.accumulator_flow(ori.orifice_flow(q[K_ACC_COEF], p_s - p_gas, p_tr), v_acc,
                                  q[K_ACC_EMPTY])
-    if q[K_ACC_OIL_COMP] == 1.0:  # (3.15): the oil in the accumulator is compressed too
+    if q[K_ACC_OIL_COMP] == acc.OIL_COMPRESSIBILITY_ON:  # (3.15): the oil in the accumulator is compressed too
         k_gas = acc.gas_stiffness(v_acc, q[K_ACC_V0], p_gas, q[K_ACC_GAMMA], q[K_P_AMB])
         dv_acc = q_acc / (1.0 + v_acc * k_gas / beta)
         comp_acc = v_acc * k_gas * dv_acc  # V_acc dp_g/dt, booked with the other nodes
@@ -550,7 +550,8 @@ def evaluate(t: float, t_seg: float, y: np.ndarray, q: np.ndarray, rt: np.ndarra
     dydt[X_RV] = v_rv
     jet = rlf.jet_force_factor(x_rv, q[K_RV_D], q[K_RV_ALPHA], q[K_RV_JET_CD])
     # p_T on the poppet's back when the spring chamber drains to T (0 when vented)
-    dydt[V_RV] = rlf.poppet_acceleration(p_rv, p_t, q[K_RV_SPRING_CHAMBER] * p_t, x_rv, v_rv,
+    p_back = p_t if q[K_RV_SPRING_CHAMBER] == rlf.SPRING_CHAMBER_TANK else 0.0
+    dydt[V_RV] = rlf.poppet_acceleration(p_rv, p_t, p_back, x_rv, v_rv,
                                          q[K_RV_D], q[K_RV_ALPHA], q[K_RV_AREA_LAW], jet,
                                          q[K_RV_K], rv_x0, q[K_RV_B], f_seat, q[K_RV_MASS])
     dp_rv = beta / q[K_RV_VOL] * (q_rv_in - q_rv_out)  # (3.25)

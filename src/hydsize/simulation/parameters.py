@@ -114,6 +114,8 @@ class LineParameters:
 
 #: Options of ``load.retraction`` (stored as their index): how the load acts on retraction.
 LOAD_RETRACTION_OPTIONS = ("aided", "opposed")
+LOAD_RETRACTION_AIDED = float(LOAD_RETRACTION_OPTIONS.index("aided"))
+LOAD_RETRACTION_OPPOSED = float(LOAD_RETRACTION_OPTIONS.index("opposed"))
 
 
 @dataclass(frozen=True)
