@@ -10,7 +10,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, fields
 
-from hydsize.components.cylinder import CYLINDER_TYPES, MAX_AREA_RATIO
+from hydsize.components.cylinder import (
+    CYLINDER_TYPES,
+    FRICTION_POLYNOMIAL,
+    FRICTION_VISCOUS,
+    MAX_AREA_RATIO,
+)
 from hydsize.components.pump import CONTROL_COMPENSATED, CONTROL_OPTIONS, RELIEF_MARGIN
 from hydsize.errors import ParameterError
 from hydsize.fluid import Fluid
@@ -49,7 +54,8 @@ class Tolerances:
     valve_leakage_factor: tuple[float, float] = (0.5, 3.0)
     load_factor: tuple[float, float] = (0.8, 1.2)
     viscous_friction_factor: tuple[float, float] = (0.5, 1.5)
-    models: tuple[tuple[str, tuple[float, ...]], ...] = (("cylinder.friction_model", (0.0, 1.0)),)
+    models: tuple[tuple[str, tuple[float, ...]], ...] = (
+        ("cylinder.friction_model", (FRICTION_VISCOUS, FRICTION_POLYNOMIAL)),)
 
     def __post_init__(self) -> None:
         for f in fields(self):

@@ -12,7 +12,10 @@ robustness runs may cover.
 
 A *choice* parameter (``choices=("seat", "thesis")``) is stored as the float index of the
 chosen name, so that it packs like every other parameter; files and reports show the name
-(:func:`choice_names`, :func:`choice_index`).
+(:func:`choice_names`, :func:`choice_index`).  Next to its options tuple each module defines
+one named constant per choice, at the name's index (``SPRING_CHAMBER_TANK =
+float(SPRING_CHAMBER_OPTIONS.index("tank"))``): code compares a stored choice with those, never
+with a bare number (tests/test_choices.py).
 """
 
 from __future__ import annotations
