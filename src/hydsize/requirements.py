@@ -10,8 +10,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, fields
 
-from hydsize.components.cylinder import CYLINDER_TYPES, MAX_AREA_RATIO
-from hydsize.components.pump import CONTROL_OPTIONS, RELIEF_MARGIN
+from hydsize.components.cylinder import (
+    CYLINDER_TYPES,
+    FRICTION_POLYNOMIAL,
+    FRICTION_VISCOUS,
+    MAX_AREA_RATIO,
+)
+from hydsize.components.pump import CONTROL_COMPENSATED, CONTROL_OPTIONS, RELIEF_MARGIN
 from hydsize.errors import ParameterError
 from hydsize.fluid import Fluid
 
@@ -49,7 +54,8 @@ class Tolerances:
     valve_leakage_factor: tuple[float, float] = (0.5, 3.0)
     load_factor: tuple[float, float] = (0.8, 1.2)
     viscous_friction_factor: tuple[float, float] = (0.5, 1.5)
-    models: tuple[tuple[str, tuple[float, ...]], ...] = (("cylinder.friction_model", (0.0, 1.0)),)
+    models: tuple[tuple[str, tuple[float, ...]], ...] = (
+        ("cylinder.friction_model", (FRICTION_VISCOUS, FRICTION_POLYNOMIAL)),)
 
     def __post_init__(self) -> None:
         for f in fields(self):
@@ -236,7 +242,8 @@ class Requirements:
             raise ParameterError(
                 f"pump_control = {self.pump_control!r} is not one of "
                 + ", ".join(repr(c) for c in CONTROL_OPTIONS))
-        if (self.pump_control == CONTROL_OPTIONS[1] and self.relief_setting is not None
+        if (self.pump_control == CONTROL_OPTIONS[int(CONTROL_COMPENSATED)]
+                and self.relief_setting is not None
                 and self.relief_setting < (1.0 + RELIEF_MARGIN) * self.supply_pressure):
             raise ParameterError(
                 f"relief_setting = {self.relief_setting / 1e5:.4g} bar is too low for a "
@@ -288,7 +295,7 @@ class Requirements:
         (fixed pump) or ``supply_pressure`` × (1 + ``RELIEF_MARGIN``) (compensated pump)."""
         if self.relief_setting is not None:
             return self.relief_setting
-        if self.pump_control == CONTROL_OPTIONS[1]:
+        if self.pump_control == CONTROL_OPTIONS[int(CONTROL_COMPENSATED)]:
             return (1.0 + RELIEF_MARGIN) * self.supply_pressure
         return self.supply_pressure
 
