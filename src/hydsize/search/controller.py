@@ -225,7 +225,7 @@ def settling_time_bound(params: CircuitParameters, step: float) -> SettlingBound
     p_hi = BOUND_PRESSURE_FACTOR * params.relief_valve.cracking_pressure
     edges = sv.edge_coefficients(fl.kinematic_viscosity)
     f_ext = params.load.external_force
-    f_ret = (params.load.retraction_force if params.load.retraction == 1.0
+    f_ret = (params.load.retraction_force if params.load.retraction == LOAD_RETRACTION_OPPOSED
              else -params.load.external_force)
     b = cyl.viscous_friction
     travel = (1.0 - SETTLING_BAND) * step
