@@ -12,6 +12,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from hydsize.report.figures import DPI, WIDTH  # noqa: E402
+from hydsize.report.figures.simulation import PLOTS, draw_time_plot  # noqa: E402
 from hydsize.simulation import simulate, step_train, thesis_as_built_parameters  # noqa: E402
 from hydsize.simulation.result import VerificationLimits  # noqa: E402
 from hydsize.simulation.scenarios import bundled_scenario  # noqa: E402
@@ -33,20 +35,17 @@ def show(name, r):
 # pump failure
 r = simulate(p, bundled_scenario("pump-failure", X_ST), limits=lim)
 show("pump-failure", r)
-fig, ax = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
-ax[0].plot(r.time, r.state("x_c") * 1e3, label="x_c")
-ax[0].plot(r.time, r.signal("x_ref") * 1e3, "--", label="x_ref")
-ax[0].set_ylabel("position [mm]")
-ax[0].legend()
-ax[1].plot(r.time, r.state("p_S") / 1e5, label="p_S")
-ax[1].plot(r.time, r.signal("p_gas") / 1e5, label="accumulator gas")
-ax[1].axvline(1.0, color="k", lw=0.8)
-ax[1].set_ylabel("pressure [bar g]")
-ax[1].set_xlabel("time [s] (pump stops at 1 s)")
-ax[1].legend()
+# the standard plots' panels: limits as lines, the pump stop marked, the hold band
+panels = {f.removesuffix(".png"): (series, unit, factor) for f, _t, series, unit, factor in PLOTS}
+fig, ax = plt.subplots(3, 1, sharex=True, figsize=(WIDTH, 7.5))
+for a, name in zip(ax, ("position", "system_pressure", "chamber_pressures"), strict=True):
+    series, unit, factor = panels[name]
+    draw_time_plot(a, r, name, series, unit, factor)
+    a.set_xlabel("")
+ax[-1].set_xlabel("time [s]")
 fig.suptitle("pump-failure: thesis as built, HYDAC SM50P-0.38")
 fig.tight_layout()
-fig.savefig(HERE / "failure-pump.png", dpi=90)
+fig.savefig(HERE / "failure-pump.png", dpi=DPI)
 
 # filter clogging
 r = simulate(p, bundled_scenario("filter-clogging", X_ST), limits=lim)
@@ -54,7 +53,7 @@ base = simulate(p, step_train(X_ST), limits=lim)
 show("filter-clogging", r)
 show("nominal", base)
 amb = r.metrics["ambient_pressure"].value
-fig, ax = plt.subplots(figsize=(7, 3.5))
+fig, ax = plt.subplots(figsize=(WIDTH, 3.5))
 ax.plot(base.time, (base.state("p_in") + amb) / 1e5, label="clean filter")
 ax.plot(r.time, (r.state("p_in") + amb) / 1e5, label="clogging (0 → 1 bar at 14.25 L/min)")
 ax.axhline(lim.pump_inlet_min_abs / 1e5, color="r", lw=0.8, label="0.8 bar abs (A10V(S)O series 31 minimum)")
@@ -63,12 +62,12 @@ ax.set_xlabel("time [s]")
 ax.legend(fontsize=8)
 fig.suptitle("filter-clogging: pump-inlet pressure during the step train")
 fig.tight_layout()
-fig.savefig(HERE / "failure-filter.png", dpi=90)
+fig.savefig(HERE / "failure-filter.png", dpi=DPI)
 
 # worn valve
 r = simulate(p, bundled_scenario("worn-valve", X_ST), limits=lim)
 show("worn-valve", r)
-fig, ax = plt.subplots(figsize=(7, 3.5))
+fig, ax = plt.subplots(figsize=(WIDTH, 3.5))
 ax.plot(base.time, base.state("x_c") * 1e3, label="new valve")
 ax.plot(r.time, r.state("x_c") * 1e3, "--", label="leakage × 3")
 ax.plot(base.time, base.signal("x_ref") * 1e3, ":", color="k", label="x_ref")
@@ -77,4 +76,4 @@ ax.set_xlabel("time [s]")
 ax.legend(fontsize=8)
 fig.suptitle("worn-valve: step train with the servo valve's leakage tripled")
 fig.tight_layout()
-fig.savefig(HERE / "failure-valve.png", dpi=90)
+fig.savefig(HERE / "failure-valve.png", dpi=DPI)

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -26,6 +27,40 @@ def _fmt(v: float | None, unit: str) -> str:
     disp = DISPLAY.get(unit, unit)
     x = to_unit(v, unit, disp) if disp != unit else v
     return f"{x:.4g}"
+
+
+#: Fewer solved runs than this and the rank correlations are printed with a warning
+#: (hydsize choice: below 10 runs the 5 % critical |ρ| exceeds 0.63, and with n runs a
+#: perfect ρ = ±1 arises by chance with probability 2/n!, 1 in 12 for 4 runs).
+SPEARMAN_MIN_RUNS = 10
+
+
+def spearman_critical(n: int) -> float | None:
+    """The two-sided 5 % critical |ρ| of Spearman's rank correlation of ``n`` runs (the
+    t approximation, t = ρ √((n−2)/(1−ρ²)) with n − 2 degrees of freedom; Zar,
+    *Biostatistical Analysis*, 5th ed., 2010, §19.9); None below 4 runs."""
+    if n < 4:
+        return None
+    from scipy import stats
+
+    t = float(stats.t.ppf(0.975, n - 2))
+    return t / math.sqrt(n - 2 + t * t)
+
+
+def spearman_notes(n: int) -> list[str]:
+    """What a reader must know about ρ from ``n`` solved runs."""
+    crit = spearman_critical(n)
+    notes = []
+    if n < SPEARMAN_MIN_RUNS:
+        notes.append(f"warning: ρ from {n} solved run{'s' if n != 1 else ''} is not "
+                     f"reliable (fewer than {SPEARMAN_MIN_RUNS}); with {n} runs ρ = ±1 "
+                     f"arises by chance with probability 2/{n}! = "
+                     f"{2 / math.factorial(n):.3g}" if n >= 2 else
+                     f"warning: ρ needs at least 3 solved runs (here {n})")
+    if crit is not None:
+        notes.append(f"|ρ| below {crit:.2f} is indistinguishable from chance at the 5 % "
+                     f"level with {n} runs")
+    return notes
 
 
 def _idx(v: float | None) -> str:
@@ -77,3 +112,6 @@ def render_sweep(summary: Mapping[str, Any], keys: list[str], console: Console) 
             cells = ["—" if row[k] is None else f"{row[k]:+.2f}" for k in keys]
         s.add_row(name, *cells)
     console.print(s)
+    if sens["method"] != "sobol":
+        for note in spearman_notes(int(st.get("ok", n))):
+            console.print(note, style="yellow" if note.startswith("warning") else None)

@@ -11,9 +11,17 @@ from __future__ import annotations
 import io
 from typing import Any
 
+#: Resolution of every PNG figure [dots per inch]: a 7 in wide figure (a document's text
+#: width, lettered at 7–10 pt) is 1400 px wide, sharp in print and on a review screen.
+#: SVG (the HTML sheet) is resolution-free.
+DPI = 200
+#: Width [in] of a one-panel figure: a document's text width at full scale.
+WIDTH = 7.0
 
-def new_figure(figsize: tuple[float, float], dpi: int = 100) -> Any:
-    """A matplotlib Figure on the Agg backend (no display, no pyplot state)."""
+
+def new_figure(figsize: tuple[float, float], dpi: int = DPI) -> Any:
+    """A matplotlib Figure on the Agg backend (no display, no pyplot state), at :data:`DPI`
+    (what :func:`figure_bytes` renders a PNG at unless told otherwise)."""
     import matplotlib
 
     matplotlib.use("Agg")

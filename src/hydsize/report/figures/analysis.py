@@ -15,9 +15,9 @@ from hydsize.analysis.analyze import AnalysisResult
 
 
 def _figure(rows: int, height: float) -> tuple[Any, Any]:
-    from hydsize.report.figures import new_figure
+    from hydsize.report.figures import WIDTH, new_figure
 
-    fig = new_figure((8, height))
+    fig = new_figure((WIDTH, height))
     axes = fig.subplots(rows, 1, sharex=rows > 1)
     return fig, axes
 

@@ -41,23 +41,115 @@ def _series(result: SimulationResult, key: str) -> np.ndarray:
     return result.state(name) if kind == "state" else result.signal(name)
 
 
+#: Size [in] of a time plot (at :data:`hydsize.report.figures.DPI`: 1400 × 700 px).
+FIGSIZE = (7.0, 3.5)
+#: Line styles given in turn to the series of one plot, so two that coincide stay visible
+#: (the later one is drawn dashed over the earlier one).
+LINESTYLES = ("-", (0, (5, 3)), (0, (1, 2)), (0, (6, 2, 1, 2)))
+#: Two series coincide when they differ by at most this fraction of the plot's span: at a
+#: figure a few hundred pixels high they would be drawn over each other.
+COINCIDE_FRACTION = 5e-3
+
+#: Limits drawn as horizontal lines on the standard plots, per plot: (check name, label,
+#: the check's limit is absolute → drawn as gauge).  The values are the run's own checks
+#: (:func:`hydsize.simulation.metrics.compute_checks`), so a plot shows the limit judged.
+LIMIT_LINES: dict[str, tuple[tuple[str, str, bool], ...]] = {
+    "system_pressure": (("system_pressure_rating", "system rating", False),),
+    "reservoir_pressure": (("reservoir_pressure_rating", "reservoir rating", False),
+                           ("pump_inlet_pressure", "pump minimum inlet pressure", True),
+                           ("no_cavitation", "absolute vacuum (cavitation)", True)),
+    "chamber_pressures": (("chamber_pressure_rating", "chamber rating", False),
+                          ("no_cavitation", "absolute vacuum (cavitation)", True)),
+}
+#: Event kinds → what their marker says ("suction-restriction" is the clogging filter).
+EVENT_LABELS = {"pump-stop": "pump stops", "pump-start": "pump starts",
+                "suction-restriction": "suction restriction (clogging) starts",
+                "valve-wear": "valve wear", "pump-wear": "pump wear",
+                "relief-setting": "relief setting changes", "external-leak": "external leak",
+                "load": "load changes"}
+
+
+def coinciding(a: np.ndarray, b: np.ndarray, span: float) -> bool:
+    """The two series are drawn over each other: max |a − b| ≤ :data:`COINCIDE_FRACTION`
+    of the plot's ``span`` (its y axis; or both equal when the span is 0)."""
+    diff = float(np.max(np.abs(a - b))) if a.size else 0.0
+    return diff <= COINCIDE_FRACTION * span if span > 0 else diff == 0.0
+
+
+def _limit_values(result: SimulationResult, plot: str) -> list[tuple[str, str, float]]:
+    """(check name, label, value [SI, gauge]) of the limit lines of ``plot``."""
+    ambient_m = result.metrics.get("ambient_pressure")
+    ambient = None if ambient_m is None else ambient_m.value
+    checks = {c.name: c for c in result.checks}
+    out = []
+    for name, label, absolute in LIMIT_LINES.get(plot, ()):
+        c = checks.get(name)
+        if c is None or not isinstance(c.limit, float | int):
+            continue
+        value = float(c.limit)
+        if absolute:
+            if not isinstance(ambient, float | int):
+                continue
+            value -= float(ambient)
+            label += f" ({float(c.limit) * 1e-5:.4g} bar abs)"
+        out.append((name, label, value))
+    return out
+
+
+def draw_time_plot(ax: Any, result: SimulationResult, plot: str,
+                   series: Sequence[tuple[str, str]], unit: str, factor: float) -> None:
+    """The series of one plot against time, with the limits judged on it as horizontal
+    lines (:data:`LIMIT_LINES`), the scenario's events as vertical markers and, on the
+    position plot of a run with a pump stop, the hold band.  Series that coincide
+    (:func:`coinciding`) get distinct line styles and the legend says so.
+
+    Artists carry a ``gid`` the tests read: ``series:<key>``, ``limit:<check>``,
+    ``event:<kind>``, ``band:hold``."""
+    t = result.time
+    ys = [_series(result, key) * factor for key, _ in series]
+    drawn = [ax.plot(t, y, label=label, lw=1.6 if i == 0 else 1.2,
+                     ls=LINESTYLES[i % len(LINESTYLES)], gid=f"series:{key}")[0]
+             for i, ((key, label), y) in enumerate(zip(series, ys, strict=True))]
+    for name, label, value in _limit_values(result, plot):
+        ax.axhline(value * factor, color="tab:red", ls="--", lw=0.9,
+                   label=f"{label}: {value * factor:.4g} {unit}", gid=f"limit:{name}")
+    if plot == "position" and any(e.kind == "pump-stop" for e in result.scenario.events):
+        band = result.scenario.hold_band * factor
+        ref = result.scenario.reference(t) * factor
+        ax.fill_between(t, ref - band, ref + band, color="tab:green", alpha=0.15, lw=0,
+                        label=f"hold band ±{band:.3g} {unit}", gid="band:hold")
+    shown: set[str] = set()
+    for ev in result.scenario.events:
+        what = EVENT_LABELS.get(ev.kind, ev.kind)
+        ax.axvline(ev.time, color="0.3", ls=":", lw=1.0, gid=f"event:{ev.kind}",
+                   label=None if ev.kind in shown else f"{what} ({ev.time:g} s)")
+        if ev.end > ev.time:
+            ax.axvspan(ev.time, ev.end, color="0.5", alpha=0.08, lw=0,
+                       gid=f"event:{ev.kind}:growth")
+        shown.add(ev.kind)
+    # coinciding at the drawn scale (the limits included): the legend says so
+    low, high = ax.get_ylim()
+    for i, line in enumerate(drawn):
+        same = [series[j][1] for j in range(i) if coinciding(ys[j], ys[i], high - low)]
+        if same:
+            line.set_label(f"{series[i][1]} (coincides with {', '.join(same)})")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel(f"[{unit}]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=7)
+
+
 def standard_figures(result: SimulationResult) -> list[tuple[str, Any]]:
     """(file name, figure) of every standard plot, then the relief characteristic when the
     result carries its parameters."""
     from hydsize.report.figures import new_figure
 
     figures = []
-    t = result.time
     for fname, title, series, unit, factor in PLOTS:
-        fig = new_figure((8, 4))
+        fig = new_figure(FIGSIZE)
         ax = fig.add_subplot(1, 1, 1)
-        for key, label in series:
-            ax.plot(t, _series(result, key) * factor, label=label, lw=1.0)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel(f"[{unit}]")
-        ax.set_title(f"{title} — {result.scenario.name}")
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize=8)
+        draw_time_plot(ax, result, fname.removesuffix(".png"), series, unit, factor)
+        ax.set_title(f"{title} — {result.scenario.name}", fontsize=10)
         fig.tight_layout()
         figures.append((fname, fig))
     if result.parameters is not None:
@@ -72,7 +164,7 @@ def relief_figure(result: SimulationResult) -> Any:
 
     assert result.parameters is not None
     rc = relief_characteristic(result.parameters, points=41)
-    fig = new_figure((8, 4))
+    fig = new_figure(FIGSIZE)
     ax = fig.add_subplot(1, 1, 1)
     ax.plot(np.array(rc["curve"]["flow"]) * 6e4, np.array(rc["curve"]["pressure"]) * 1e-5,
             label=f"static curve, area law {rc['area_law']}, flow force {rc['flow_force']}",
@@ -120,56 +212,38 @@ def series_figure(result: SimulationResult, series: Sequence[str], *, ax: Any = 
     unit = unit or si_unit
     factor = to_unit(1.0, si_unit, unit) if unit != si_unit else 1.0
     if ax is None:
-        from matplotlib.figure import Figure
+        from hydsize.report.figures import new_figure
 
-        fig = Figure(figsize=(8, 4), dpi=100)
+        fig = new_figure(FIGSIZE)
         ax = fig.add_subplot(1, 1, 1)
     else:
         fig = ax.figure
-    t = result.time
-    for name, label in lines:
-        y = result.state(name) if name in result.state_names() else result.signal(name)
-        ax.plot(t, y * factor, label=label, lw=1.0)
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel(f"[{unit}]")
+    keys = [(f"{'state' if n in result.state_names() else 'signal'}:{n}", label)
+            for n, label in lines]
+    plot = names[0] if len(names) == 1 and names[0] in PLOT_NAMES else ""
+    draw_time_plot(ax, result, plot, keys, unit, factor)
     ax.set_title(f"{title or ', '.join(names)} — {result.scenario.name}")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8)
     return fig
 
 
-#: The calculation sheet's simulation plots: title, [(series, label)], display unit, factor.
-SHEET_PLOTS = (
-    ("Cylinder position and reference", [("signal:x_ref", "reference x_ref"),
-                                         ("state:x_c", "position x_c")], "mm", 1e3),
-    ("System pressure (gauge)", [("state:p_S", "system p_S"),
-                                 ("signal:p_gas", "accumulator gas")], "bar", 1e-5),
-    ("Reservoir and pump inlet pressure (gauge)", [("state:p_T", "reservoir p_T"),
-                                                   ("state:p_in", "pump inlet p_in")],
-     "bar", 1e-5),
-    ("Cylinder chamber pressures (gauge)", [("state:p_A", "p_A"), ("state:p_B", "p_B")],
-     "bar", 1e-5),
-    ("Servo-valve command and spool signal", [("signal:U_n", "command U_n"),
-                                              ("state:U_c", "spool U_c")], "V", 1.0),
-    ("Bootstrap reservoir piston position", [("state:x_R", "x_R")], "mm", 1e3),
-)
+#: The calculation sheet's simulation plots: title, [(series, label)], display unit, factor
+#: (the standard plots but the flows; :data:`PLOTS`).
+SHEET_PLOTS = tuple((title, series, unit, factor) for fname, title, series, unit, factor
+                    in PLOTS if fname != "flows.png")
 
 
 def sheet_figures(result: SimulationResult) -> list[tuple[str, str, Any]]:
-    """(name, title, figure) of the calculation sheet's simulation plots."""
+    """(name, title, figure) of the calculation sheet's simulation plots, drawn as the
+    standard plots (limits, events, coinciding series; :func:`draw_time_plot`)."""
     from hydsize.report.figures import new_figure
 
     figs = []
-    for i, (title, series, unit, factor) in enumerate(SHEET_PLOTS):
-        fig = new_figure((8, 3.2))
+    for i, (fname, title, series, unit, factor) in enumerate(
+            p for p in PLOTS if p[0] != "flows.png"):
+        fig = new_figure((FIGSIZE[0], 3.2))
         ax = fig.add_subplot(1, 1, 1)
-        for key, label in series:
-            ax.plot(result.time, _series(result, key) * factor, lw=1.0, label=label)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel(f"[{unit}]")
-        ax.set_title(title)
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize=8)
+        draw_time_plot(ax, result, fname.removesuffix(".png"), series, unit, factor)
+        ax.set_title(title, fontsize=10)
         fig.tight_layout()
         figs.append((f"simulation-{i + 1}", title, fig))
     return figs
