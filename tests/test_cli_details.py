@@ -54,7 +54,8 @@ def test_catalog_show_json() -> None:
     assert r.exit_code == 2 and "parker-3810041" in r.stderr
 
 
-@pytest.mark.parametrize("args", [("catalog", "list"), ("size", "--example", "thesis"),
+@pytest.mark.parametrize("args", [("catalog", "list"),
+                                  ("size", "--example", "thesis", "--details", "full"),
                                   ("check", "--example", "thesis"),
                                   ("check", "--example", "thesis-as-built")])
 def test_part_ids_are_never_cut_when_piped(args: tuple[str, ...]) -> None:
@@ -67,8 +68,9 @@ def test_part_ids_are_never_cut_when_piped(args: tuple[str, ...]) -> None:
     elif args[0] == "size":  # every candidate of every role is listed
         expected = list(cat.ids)
     else:
-        expected = [line.split("│")[2].strip() for line in shown.splitlines()
-                    if line.startswith("│") and line.split("│")[2].strip()]
+        # the part's id under its role, in the first column
+        expected = [cell for line in shown.splitlines() if line.startswith("│")
+                    for cell in [line.split("│")[1].strip()] if cell in cat]
         assert len(expected) == len(ROLES)
     for pid in expected:
         assert pid in cat

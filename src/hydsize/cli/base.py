@@ -4,6 +4,7 @@ and the options several commands declare alike."""
 from __future__ import annotations
 
 import json
+import os
 import sys
 from collections.abc import Callable, Mapping
 from functools import wraps
@@ -40,9 +41,24 @@ F = TypeVar("F", bound=Callable[..., Any])
 err_console = Console(stderr=True, highlight=False)
 
 
+#: Width of the output when piped and ``COLUMNS`` is not set [characters].  Every table also
+#: fits 80 columns (tests/test_table_widths.py), so a narrower ``COLUMNS`` only wraps more.
+PIPED_WIDTH = 120
+
+
+def output_width() -> int | None:
+    """The output's width: the terminal's (None: rich asks it), else ``COLUMNS`` when it is
+    a number ≥ 40, else :data:`PIPED_WIDTH`."""
+    if sys.stdout.isatty():
+        return None
+    cols = os.environ.get("COLUMNS", "")
+    return int(cols) if cols.isdigit() and int(cols) >= 40 else PIPED_WIDTH
+
+
 def _stdout() -> Console:
-    # tables stay readable when piped: rich would otherwise fall back to 80 columns
-    return Console(highlight=False, width=None if sys.stdout.isatty() else 120)
+    from hydsize.report.tables import FittingConsole  # every table fits (nothing cut)
+
+    return FittingConsole(highlight=False, width=output_width())
 
 
 #: Exit statuses of every command (docs/cli.md, README).

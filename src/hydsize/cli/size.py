@@ -78,6 +78,12 @@ def size_cmd(
                                  "simulations on; it must be trusted (it runs hydsize's code "
                                  "and returns pickled results, docs/sweep.md §5).")
     ] = None,
+    details: Annotated[
+        str, typer.Option("--details", help="How much of the selection to print: summary "
+                          "(the summary only) | parts (the sizing and the chosen parts' "
+                          "criteria; default) | full (every candidate of every role). "
+                          "--json always has everything.")
+    ] = "parts",
     settling_margin: Annotated[
         str | None, typer.Option("--settling-margin", help="With --verify: the designed gain "
                                  "settles the worst step within (1 − margin)·t_s, e.g. "
@@ -95,11 +101,18 @@ def size_cmd(
     """
     if verify:
         _announce_first_compile()
+    from hydsize.report.selection import DETAILS
     from hydsize.report.sizing import render_size
     from hydsize.report.verdict import render_unknown
     from hydsize.workflows.size import SizeOptions
     from hydsize.workflows.size import size as size_design
 
+    if details not in DETAILS:
+        raise InputError("unknown --details level", key="--details", value=details,
+                         expected=" | ".join(DETAILS))
+    if verify and details != "parts":
+        raise InputError("--details folds the selection of `size`; --verify prints its "
+                         "ranking", key="--details", value=details, hint="Drop --details")
     req = _requirements_arg(file, example)
     cat = _catalog(catalog)
     if verify:
@@ -114,9 +127,14 @@ def size_cmd(
         _print_json(result.to_json())
     else:
         out = _stdout()
+        from hydsize.report.summary import render_size_summary
+
         render_size(result.built, cat, output, out,
-                    strict_unknown=result.unknown if strict else ())
-        render_unknown(result.unknown, strict, out)
+                    strict_unknown=result.unknown if strict else (), details=details)
+        if details != "summary":
+            render_unknown(result.unknown, strict, out)
+        render_size_summary(result.selection, out, source=req.source, output=output,
+                            unknown=result.unknown, strict=strict, accepted=result.accepted)
     raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)
 
 

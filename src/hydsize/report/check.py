@@ -19,8 +19,9 @@ def render_check(report: CheckReport, console: Console, *,
     report's own (with a stored verification's result), ``strict_unknown`` the unknown
     criteria that fail under ``--strict`` (one verdict, issue 19)."""
     table = Table(title=f"hydsize check {report.design.file}", title_justify="left")
-    table.add_column("role")
-    table.add_column("part", no_wrap=True,  # part ids are never cut short (issue 11)
+    # role and part in one column (the part's id under its role) so that the table keeps
+    # its columns at 120 characters; part ids are never cut short (issue 11)
+    table.add_column("role / part", no_wrap=True,
                      min_width=max((len(p.id) for p in report.design.parts.values()), default=4))
     table.add_column("criterion")
     table.add_column("value vs limit")
@@ -30,10 +31,10 @@ def render_check(report: CheckReport, console: Console, *,
         part = report.selection.roles[role].chosen
         checks = report.checks(role)
         if part is None:
-            table.add_row(role, "–", "part", "", status_text(False), "no part in the design")
+            table.add_row(f"{role}\n–", "part", "", status_text(False), "no part in the design")
             continue
         for i, c in enumerate(checks):
-            table.add_row(role if i == 0 else "", part.id if i == 0 else "", c.name,
+            table.add_row(f"{role}\n{part.id}" if i == 0 else "", c.name,
                           check_text(c) if c.name != "catalogue_data" else "",
                           status_text(c.passed), c.description)
     console.print(table)

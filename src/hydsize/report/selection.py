@@ -96,16 +96,43 @@ def status_text(passed: bool | None) -> Text:
     return Text("unknown", style="yellow")
 
 
-def _cell(c: Check | None) -> Text:
+def _cell(c: Check | None, shared_limit: bool = False) -> Text:
+    """A criterion's cell: value, limit and status — without the limit when the column's
+    header states it (``shared_limit``)."""
     if c is None:
         return Text("–", style="dim")
-    t = Text(check_text(c) + " ")
+    if shared_limit:
+        t = Text(("?" if c.value is None else format_value(c.value, c.unit)) + " ")
+    else:
+        t = Text(check_text(c) + " ")
     t.append_text(status_text(c.passed))
     return t
 
 
-def render_role(rs: RoleSelection, console: Console, catalog: Catalog | None = None) -> None:
-    """One role: chosen part, rule, candidate table, diagnosis."""
+def _shared_limit(evals: Sequence[Any], name: str) -> str | None:
+    """``"≥ 14.98 cm²"`` when every candidate has criterion ``name`` with the same limit
+    (shown once, in the column's header), else None."""
+    texts = set()
+    for e in evals:
+        c = e.check(name)
+        if c is None:
+            return None
+        op = "in" if isinstance(c.limit, tuple) else CHECK_OPS.get(c.name, "vs")
+        texts.add(f"{op} {_limit_text(c)}")
+    return texts.pop() if len(texts) == 1 else None
+
+
+#: How much of the selection ``hydsize size`` prints (``--details``).
+DETAILS = ("summary", "parts", "full")
+
+
+def render_role(rs: RoleSelection, console: Console, catalog: Catalog | None = None, *,
+                details: str = "full") -> None:
+    """One role: chosen part, rule, candidate table, diagnosis.
+
+    ``details="parts"``: the table holds the chosen part only (every candidate when none is
+    chosen: they are the evidence of the failure), the others counted; ``"full"``: every
+    candidate."""
     title = ROLE_TITLES.get(rs.role, rs.role)
     if rs.chosen is None:
         head = Text(f"{title}: none chosen ", style="bold")
@@ -125,27 +152,49 @@ def render_role(rs: RoleSelection, console: Console, catalog: Catalog | None = N
     console.print(Text(f"  rule: {rs.rule}", style="dim"))
     for k, v in rs.settings.items():
         console.print(f"  setting: {k} = {format_value(v, SETTINGS_UNITS.get(k, '1'))}")
+    shown = rs.candidates
+    if details != "full" and rs.evaluation is not None:
+        shown = [rs.evaluation]
     names: list[str] = []
-    for e in rs.candidates:
+    for e in shown:
         for c in e.checks:
             if c.name not in names:
                 names.append(c.name)
-    if rs.candidates:
+    if len(shown) == 1 and details != "full":
+        (e,) = shown
+        table = Table(show_header=True, header_style="bold")
+        table.add_column("criterion")
+        table.add_column("value and limit")
+        table.add_column("result")
+        for c in e.checks:
+            table.add_row(c.name, check_text(c), status_text(c.passed))
+        console.print(table)
+    elif shown:
         table = Table(show_header=True, header_style="bold", pad_edge=False)
         table.add_column("", width=1)
-        table.add_column("candidate", min_width=max(len(e.part.id) for e in rs.candidates))
-        for n in names:
-            table.add_column(n)
+        table.add_column("candidate", min_width=max(len(e.part.id) for e in shown))
+        shared = {n: _shared_limit(shown, n) for n in names} if len(shown) > 1 else {}
+        for n in names:  # names broken after each "_" so that the columns stay narrow
+            name = n.replace("_", "_\n")
+            table.add_column(name if shared.get(n) is None else f"{name}\n{shared[n]}")
         table.add_column("result")
-        for e in rs.candidates:
+        for e in shown:
             mark = "►" if rs.chosen is not None and e.part.id == rs.chosen.id else ""
             row: list[Any] = [mark, f"{e.part.type_code}\n[dim]{e.part.id}[/dim]"]
-            row += [_cell(e.check(n)) for n in names]
+            row += [_cell(e.check(n), shared.get(n) is not None) for n in names]
             row.append(status_text(e.passed))
             table.add_row(*row)
         console.print(table)
-    if rs.candidates:
-        descs = {c.name: c.description for e in rs.candidates for c in e.checks}
+    if shown:
+        if len(shown) < len(rs.candidates):
+            console.print(Text(f"  {len(rs.candidates) - 1} other candidate"
+                               f"{'s' if len(rs.candidates) > 2 else ''} evaluated "
+                               "(--details full shows them)", style="dim"))
+        # the rule of each criterion as the chosen part's evaluation states it (a rule can
+        # cite the part's own data), else as the first candidate's
+        first = rs.evaluation or shown[0]
+        descs = {c.name: c.description for e in shown for c in e.checks}
+        descs |= {c.name: c.description for c in first.checks}
         for n in names:
             console.print(Text(f"  {n}: {descs[n]}", style="dim"))
     if rs.diagnosis:
@@ -154,14 +203,14 @@ def render_role(rs: RoleSelection, console: Console, catalog: Catalog | None = N
 
 def render_selection(sel: DesignSelection, console: Console,
                      catalog: Catalog | None = None, *,
-                     strict_unknown: Sequence[str] = ()) -> None:
+                     strict_unknown: Sequence[str] = (), details: str = "full") -> None:
     """Print the whole selection: every role, the settings, the notes, the verdict.
 
     ``strict_unknown``: the unknown criteria that fail under ``--strict`` (empty without it):
     the verdict shown is then FAIL, as the exit status (one verdict, issue 19)."""
     for role in ROLES:
         if role in sel.roles:
-            render_role(sel.roles[role], console, catalog)
+            render_role(sel.roles[role], console, catalog, details=details)
             console.print()
     for note in sel.notes:
         console.print(Text(f"note: {note}", style="dim"))

@@ -117,17 +117,26 @@ def render_sizing(s: SizingResult, console: Console) -> None:
 
 
 def render_size(built: BuiltDesign, catalog: Catalog, output: Path | None,
-                console: Console, *, strict_unknown: Sequence[str] = ()) -> None:
+                console: Console, *, strict_unknown: Sequence[str] = (),
+                details: str = "full") -> None:
     """``hydsize size``: the sizing, every role's candidates, notes, the verdict
     (``strict_unknown``: the unknown criteria that fail under ``--strict``) and what was
-    written."""
+    written.  ``details`` (:data:`hydsize.report.selection.DETAILS`): ``"summary"`` prints
+    nothing here (the summary follows), ``"parts"`` the chosen parts' criteria only,
+    ``"full"`` every candidate."""
     from hydsize.report.selection import render_selection
     from hydsize.report.verdict import render_overrides
 
+    if details == "summary":
+        render_overrides(catalog, console)
+        if output is not None:
+            console.print(f"design written to {output}")
+        return
     render_sizing(built.selection.sizing, console)
     console.print()
     render_overrides(catalog, console)
-    render_selection(built.selection, console, catalog, strict_unknown=strict_unknown)
+    render_selection(built.selection, console, catalog, strict_unknown=strict_unknown,
+                     details=details)
     if built.assembled.missing:
         console.print("note: before hydsize simulate, the design needs "
                       + ", ".join(f"simulation.{k} ({why})"
