@@ -110,6 +110,7 @@ COMMANDS = {
     "simulate": ["simulate", "{design}", "--duration", "3 s"],
     "simulate-failure": ["simulate", "{design}", "-s", "pump-failure", "--duration", "3 s"],
     "analyze": ["analyze", "{design}"],
+    "envelope": ["simulate", "--example", "thesis-envelope", "--envelope", "--duration", "3 s"],
     "sweep": ["sweep", "{design}", "{spec}", "--out", "{tmp}/sweep", "--no-plots"],
     "catalog-list": ["catalog", "list"],
     "catalog-show": ["catalog", "show", "moog-760c262a"],

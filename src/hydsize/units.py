@@ -585,3 +585,50 @@ def quantity_string(value_si: float, si_unit: str) -> str:
     if si_unit == "1":
         return f"{value_si!r}"  # never used for files: dimensionless values are written as %
     return f"{value_si!r} {si_unit}"
+
+
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+_FACTOR = re.compile(r"^([A-Za-z_°µΩ]+)(?:\*\*(-?[0-9.]+))?$")
+#: pint names shown in their engineering symbol.
+_SYMBOLS = {"degree": "°", "degC": "°C", "revolution": "rev", "micrometer": "µm"}
+
+
+def _factor_text(factor: str) -> str:
+    m = _FACTOR.match(factor)
+    if m is None:
+        return factor
+    name, power = m.group(1), m.group(2)
+    name = _SYMBOLS.get(name, name)
+    if power is None or power == "1":
+        return name
+    if power == "0.5":
+        return f"√{name}"
+    if power.lstrip("-").isdigit():
+        return name + power.translate(_SUPERSCRIPT)
+    return f"{name}^{power}"
+
+
+def engineering_unit(unit: str) -> str:
+    """A pint unit spelling in engineering spelling for people: ``"m**3/s/Pa**0.5"`` and
+    ``"m**3/(s*Pa**0.5)"`` → ``"m³/(s·√Pa)"``, ``"cm**2"`` → ``"cm²"``, ``"N*m"`` →
+    ``"N·m"``, ``"Pa*s**2/m**6"`` → ``"Pa·s²/m⁶"``; ``"1"`` → ``""``.  A spelling it does
+    not recognise is returned as it is."""
+    text = unit.strip()
+    if text in ("1", ""):
+        return ""
+    parts = text.split("/")
+    num, dens = parts[0], parts[1:]
+    if len(dens) == 1 and dens[0].startswith("(") and dens[0].endswith(")"):
+        dens = [dens[0][1:-1]]
+    if any("(" in d or ")" in d for d in [num, *dens]):
+        return unit
+
+    def factors(term: str) -> list[str]:  # "a*b**2": split at a single "*", not "**"
+        return [f for f in re.split(r"(?<!\*)\*(?!\*)", term) if f]
+
+    top = "·".join(_factor_text(f) for f in factors(num)) if num != "1" else "1"
+    bottom = [_factor_text(f) for d in dens for f in factors(d)]
+    if not bottom:
+        return top
+    below = bottom[0] if len(bottom) == 1 else "(" + "·".join(bottom) + ")"
+    return f"{top}/{below}"

@@ -37,6 +37,20 @@ app = typer.Typer(
     rich_markup_mode=None,  # help text keeps its literal "[s]", "[N]" units
 )
 
+def _argument_placeholder() -> None:
+    """An argument's ``metavar`` is its whole placeholder in ``--help`` (typer otherwise
+    adds the Python type after it: ``[DESIGN.toml] [SPEC.toml] <list[Path]>``)."""
+    from typer.core import TyperArgument
+
+    shown = TyperArgument.display_type_rich
+
+    def display_type_rich(self: TyperArgument, ctx: Any) -> str | None:
+        return None if self.metavar else shown(self, ctx)
+
+    TyperArgument.display_type_rich = display_type_rich  # type: ignore[method-assign,assignment]
+
+
+_argument_placeholder()
 F = TypeVar("F", bound=Callable[..., Any])
 err_console = Console(stderr=True, highlight=False)
 
@@ -157,14 +171,20 @@ def main(
     _state["debug"] = debug
 
 
+def _complete_example(incomplete: str) -> list[str]:
+    """Shell completion of --example: the bundled examples' names."""
+    return [n for n in EXAMPLES if n.startswith(incomplete)]
+
+
 ExampleOpt = Annotated[
     str | None,
-    typer.Option("--example", "-e", help="Use a bundled example instead of a file: "
-                 + ", ".join(EXAMPLES) + "."),
+    typer.Option("--example", "-e", metavar="NAME", autocompletion=_complete_example,
+                 help="Use a bundled example instead of a file: " + ", ".join(EXAMPLES) + "."),
 ]
 CatalogOpt = Annotated[
     list[Path] | None,
-    typer.Option("--catalog", "-c", help="Add a catalogue file or folder of *.toml (repeatable); "
+    typer.Option("--catalog", "-c", metavar="FILE|FOLDER",
+                 help="Add a catalogue file or folder of *.toml (repeatable); "
                  "a user part with a bundled part's id overrides it."),
 ]
 JsonOpt = Annotated[

@@ -58,10 +58,18 @@ def catalog_list_cmd(
     render_catalog_list(cat, role, out)
 
 
+def _complete_part_id(incomplete: str) -> list[str]:
+    """Shell completion of a part id: the bundled catalogues' ids."""
+    from hydsize.catalog import load_catalog
+
+    return [pid for pid in load_catalog().ids if pid.startswith(incomplete)]
+
+
 @catalog_app.command("show")
 @handle_errors
 def catalog_show_cmd(
-    part_id: Annotated[str, typer.Argument(metavar="ID", help="Part id (see hydsize catalog list).")],
+    part_id: Annotated[str, typer.Argument(metavar="ID", autocompletion=_complete_part_id,
+                                           help="Part id (see hydsize catalog list).")],
     catalog: CatalogOpt = None,
     json_out: JsonOpt = False,
 ) -> None:

@@ -45,7 +45,7 @@ def _requirements_arg(file: Path | None, example: str | None,
 
 def _announce_first_compile() -> None:
     """Show the simulation runtime's notices (:class:`hydsize.errors.CompileNotice`: the model
-    is being compiled, once on a machine, about 10 s; how long it took; the cache folder used)
+    is being compiled, once on a machine, 10–60 s; how long it took; the cache folder used)
     as plain lines on stderr, once each — every command that simulates.  Other warnings are
     shown as Python shows them."""
     if _state.get("announce"):

@@ -64,7 +64,8 @@ def simulate_cmd(
                           "position [mm][, load [N]] (docs/model.md §4).")
     ] = "step",
     event: Annotated[
-        list[str] | None, typer.Option("--event", help="Timed event, repeatable: e.g. "
+        list[str] | None, typer.Option("--event", metavar="EVENT",
+                                       help="Timed event, repeatable: e.g. "
                                        "\"pump-stop at 3 s\", \"valve-wear 3 at 1 s\", "
                                        "\"suction-restriction 0.5 bar at 14 L/min from 2 s "
                                        "to 8 s\" (docs/simulation.md, Events).")

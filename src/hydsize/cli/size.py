@@ -25,6 +25,7 @@ from hydsize.cli.base import (
 from hydsize.cli.common import (
     _announce_first_compile,
     _catalog,
+    _complete_scenario,
     _requirements_arg,
 )
 from hydsize.errors import InputError
@@ -48,7 +49,7 @@ def size_cmd(
     example: ExampleOpt = None,
     output: Annotated[
         Path | None,
-        typer.Option("--output", "-o", help="Write the design (parts with their catalogue data "
+        typer.Option("--output", "-o", metavar="DESIGN.toml", help="Write the design (parts with their catalogue data "
                      "and every simulation parameter) to this TOML file, atomically."),
     ] = None,
     catalog: CatalogOpt = None,
@@ -60,32 +61,36 @@ def size_cmd(
                            "(docs/verify.md).")
     ] = False,
     objective: Annotated[
-        str, typer.Option("--objective", help="With --verify: rank by power (lowest p_S·q_P, "
+        str, typer.Option("--objective", metavar="power|margin|size",
+                          autocompletion=lambda: ["power", "margin", "size"], help="With --verify: rank by power (lowest p_S·q_P, "
                           "then smaller parts) | margin | size.")
     ] = "power",
     scenario: Annotated[
-        list[str] | None, typer.Option("--scenario", "-s", help="With --verify: verify also "
+        list[str] | None, typer.Option("--scenario", "-s", metavar="NAME|FILE.csv",
+                                       autocompletion=_complete_scenario,
+                                       help="With --verify: verify also "
                                        "on this scenario (aileron | aileron-full | a CSV "
                                        "file); repeatable.")
     ] = None,
     jobs: Annotated[
-        int | None, typer.Option("--jobs", "-j", help="With --verify: simulations in "
+        int | None, typer.Option("--jobs", "-j", metavar="N", help="With --verify: simulations in "
                                  "parallel (default: every core; 1: in process).")
     ] = None,
     scheduler: Annotated[
-        str | None, typer.Option("--scheduler", help="With --verify: a Dask scheduler "
+        str | None, typer.Option("--scheduler", metavar="ADDRESS", help="With --verify: a Dask scheduler "
                                  "address tcp://HOST:PORT or tls://HOST:PORT to run the "
                                  "simulations on; it must be trusted (it runs hydsize's code "
                                  "and returns pickled results, docs/sweep.md §5).")
     ] = None,
     details: Annotated[
-        str, typer.Option("--details", help="How much of the selection to print: summary "
+        str, typer.Option("--details", metavar="summary|parts|full",
+                          autocompletion=lambda: ["summary", "parts", "full"], help="How much of the selection to print: summary "
                           "(the summary only) | parts (the sizing and the chosen parts' "
                           "criteria; default) | full (every candidate of every role). "
                           "--json always has everything.")
     ] = "parts",
     settling_margin: Annotated[
-        str | None, typer.Option("--settling-margin", help="With --verify: the designed gain "
+        str | None, typer.Option("--settling-margin", metavar="PERCENT", help="With --verify: the designed gain "
                                  "settles the worst step within (1 − margin)·t_s, e.g. "
                                  "\"50 %\" [-] (default 20 %).")
     ] = None,

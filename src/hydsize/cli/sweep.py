@@ -44,7 +44,7 @@ def sweep_cmd(
     example: ExampleOpt = None,
     vary: Annotated[
         list[str] | None,
-        typer.Option("--vary", help="Vary a parameter (repeatable; replaces the spec's entry "
+        typer.Option("--vary", metavar="KEY=VALUES", help="Vary a parameter (repeatable; replaces the spec's entry "
                      "for the same key): KEY=LOW..HIGH[:STEPS], KEY=A,B,C, KEY=xLOW..xHIGH "
                      "(factor on the design's value) or KEY=NOMINAL+-TOL, e.g. "
                      "\"simulation.fluid.bulk_modulus=1.0 GPa..1.6 GPa:4\"."),

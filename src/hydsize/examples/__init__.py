@@ -10,6 +10,8 @@ from hydsize.errors import InputError
 EXAMPLES: dict[str, str] = {
     "thesis": "the thesis's design inputs; hydsize selects the parts",
     "thesis-as-built": "the thesis's inputs with the parts the thesis chose pinned",
+    "thesis-envelope": "thesis-as-built with an environment envelope (altitude and fluid "
+                       "temperature ranges, illustrative) for simulate --envelope",
     "spoiler": "a ground-spoiler actuator with a single-rod (differential) cylinder at 1500 psi "
                "(illustrative requirements)",
 }

@@ -55,14 +55,21 @@ TOP_LEVEL = ("design", "requirements", "sizing", "settings", "parts", "simulatio
              "assumptions", "verification")
 #: Keys of one ``[assumptions.<sec>]`` entry.
 RANGE_KEYS = ("low", "high", "reason")
-#: Relative tolerance of a stored sizing value against the recomputed one.
-SIZING_TOLERANCE = 1e-9
+#: Significant digits of the computed values a design file stores in ``[sizing]`` and
+#: ``[settings]`` (issue 20: no float noise such as ``0.11099999999999999 m/s``; values
+#: copied from a catalogue or the requirements keep the digits they were given).
+STORED_DIGITS = 7
+#: Relative tolerance of a stored sizing value against the recomputed one: the rounding to
+#: :data:`STORED_DIGITS` digits (at most 5e-7) and no more.
+SIZING_TOLERANCE = 1e-6
 #: ``[settings]`` that follow from the requirements alone (checked like ``[sizing]``).
 DERIVED_SETTINGS = ("relief_setting", "accumulator_precharge")
 
 
 def _si_string(value: float, unit: str) -> str:
-    return repr(float(value)) if unit == "1" else f"{float(value)!r} {unit}"
+    """A computed SI value as stored: :data:`STORED_DIGITS` significant digits."""
+    number = f"{float(value):.{STORED_DIGITS}g}"
+    return number if unit == "1" else f"{number} {unit}"
 
 
 def _display_string(value: float, unit: str, display: str) -> str | float:
@@ -485,7 +492,7 @@ def check_derived_simulation(design: LoadedDesign, provenance: Any = None) -> No
     A pair is checked while its ``[provenance.<section>] <field>`` entry is the one
     ``hydsize size`` writes (or absent); a user who simulates a different value on purpose
     says so there (``"edited: …"``, any other text), and the simulation value is used.
-    Values compare to a relative 1e-9 (:data:`SIZING_TOLERANCE`).
+    Values compare to a relative 1e-6 (:data:`SIZING_TOLERANCE`).
 
     Raises
     ------

@@ -123,6 +123,9 @@ class Table:
     rows: list[list[str]]
     caption: str = ""
     status_column: int | None = None  #: index of a pass/FAIL/unknown column (styled)
+    #: the role of a selection table: its unknown criteria are named ``role.criterion``,
+    #: as ``size`` and ``check`` name them
+    role: str | None = None
 
 
 @dataclass
@@ -156,24 +159,41 @@ class Report:
                 if col is None:
                     continue
                 for row in table.rows:
-                    if row[col] != "unknown":
-                        continue
                     if sec.key == "selection":
                         if not row[0].startswith("► "):  # a candidate, not the chosen part
                             continue
-                        out.append(f"selection.{row[1]}")
-                    else:
+                        # each unknown criterion of the chosen part (whatever its overall
+                        # result), named as size and check name it
+                        named = [f"{table.role or 'selection'}.{h}"
+                                 for h, cell in zip(table.header[2:col], row[2:col],
+                                                    strict=True)
+                                 if cell.endswith(" unknown")]
+                        if not named and row[col] == "unknown":
+                            named = [f"selection.{row[1]}"]
+                        out += named
+                        found = found or bool(named)
+                    elif row[col] == "unknown":
                         out.append(f"{sec.key}.{row[0]}")
-                    found = True
+                        found = True
             if sec.verdict == "unknown" and not found:
                 out.append(sec.key)
         return out
 
 
 def _pretty(unit: str) -> str:
-    """``kg/m**3`` → ``kg/m³``, ``N*s/m`` → ``N·s/m`` (display only)."""
-    return (unit.replace("**2", "²").replace("**3", "³").replace("**0.5", "^0.5")
-            .replace("*", "·"))
+    """``kg/m**3`` → ``kg/m³``, ``N*s/m`` → ``N·s/m`` (display only;
+    :func:`hydsize.units.engineering_unit`)."""
+    from hydsize.units import engineering_unit
+
+    return engineering_unit(unit) if unit != "1" else unit
+
+
+def design_name(file: str) -> str:
+    """How a sheet names its design: the file's name, or "bundled example NAME" for the
+    ``<example NAME>`` of a bundled example."""
+    if file.startswith("<example ") and file.endswith(">"):
+        return f"bundled example {file[len('<example '):-1]}"
+    return Path(file).name
 
 
 def _status(passed: bool | None) -> str:
@@ -292,13 +312,16 @@ def _selection_section(loaded: Any, sel: DesignSelection) -> Section:
             cells.append(_status(e.passed))
             rows.append(cells)
         descs = {c.name: c.description for e in rs.candidates for c in e.checks}
+        # the rule as the chosen part's evaluation states it (a rule can cite its own data)
+        if rs.evaluation is not None:
+            descs |= {c.name: c.description for c in rs.evaluation.checks}
         design_part = loaded.parts.get(role)
         caption = (f"{ROLE_TITLES.get(role, role)}: "
                    + (f"chosen {rs.chosen.label} [{rs.chosen.id}]" if rs.chosen
                       else "no part meets every criterion")
                    + f" — rule: {rs.rule}")
         sec.tables.append(Table(["candidate", "id", *names, "result"], rows, caption,
-                                status_column=len(names) + 2))
+                                status_column=len(names) + 2, role=role))
         notes = [f"{n}: {descs[n]}" for n in names]
         if rs.diagnosis:
             notes.append(f"diagnosis: {rs.diagnosis}")
@@ -568,7 +591,7 @@ def build_report(loaded: Any, doc: Mapping[str, Any], selection: DesignSelection
                 _version_section(result, analysis, generated)]
     verdicts = [s.verdict for s in sections if s.verdict]
     overall = "FAIL" if "FAIL" in verdicts else "pass" if verdicts else "unknown"
-    return Report(f"hydsize calculation sheet — {Path(loaded.file).name}", loaded.file,
+    return Report(f"hydsize calculation sheet — {design_name(loaded.file)}", loaded.file,
                   overall, generated, sections)
 
 

@@ -16,6 +16,17 @@ def _fmt(v: object) -> str:
     return "unknown" if v is None else str(v)
 
 
+def _detail(c: Check) -> str:
+    """``"15.83 cm² ≥ 14.98 cm²: <rule> (SI: value 0.001583 m**2, limit 0.001498 m**2)"``:
+    the check in engineering units, its rule, then the SI numbers (no unit for a pure
+    number)."""
+    from hydsize.report.selection import check_text
+
+    unit = "" if c.unit == "1" else f" {c.unit}"
+    return (f"{check_text(c)}: {c.description} (SI: value {_fmt(c.value)}{unit}, limit "
+            f"{_fmt(c.limit)}{unit})")
+
+
 def junit_xml(suites: Iterable[tuple[str, Sequence[Check]]], *, name: str = "hydsize") -> str:
     """A JUnit XML document: a ``testsuite`` per group (role), a ``testcase`` per check.
 
@@ -32,7 +43,7 @@ def junit_xml(suites: Iterable[tuple[str, Sequence[Check]]], *, name: str = "hyd
         )
         for c in checks:
             case = ET.SubElement(suite, "testcase", classname=f"{name}.{suite_name}", name=c.name)
-            detail = f"value {_fmt(c.value)} {c.unit}, limit {_fmt(c.limit)} {c.unit}: {c.description}"
+            detail = _detail(c)
             if c.passed is False:
                 ET.SubElement(case, "failure", message=detail).text = detail
             elif c.passed is None:

@@ -19,7 +19,7 @@ from hydsize.catalog.schema import FIELDS, KV_UNIT, Part
 from hydsize.catalog.select import CHECK_OPS, SETTINGS_UNITS, DesignSelection, RoleSelection
 from hydsize.checks import Check
 from hydsize.requirements import ROLES
-from hydsize.units import to_unit
+from hydsize.units import engineering_unit, to_unit
 
 #: SI unit → engineering display unit of a check value.
 DISPLAY_UNITS = {
@@ -50,7 +50,8 @@ LIST_FIELDS = {
 
 
 def pretty_unit(unit: str) -> str:
-    return _PRETTY.get(unit, unit)
+    """A unit in engineering spelling (``m³/(s·√Pa)``, ``cm²``; "" for 1)."""
+    return _PRETTY.get(unit) or engineering_unit(unit)
 
 
 def format_value(value: float, si_unit: str, display: str | None = None) -> str:

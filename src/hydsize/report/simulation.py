@@ -5,7 +5,7 @@ from __future__ import annotations
 from rich.console import Console
 from rich.table import Table
 
-from hydsize.units import to_unit
+from hydsize.units import engineering_unit, to_unit
 
 #: metric → (label, display unit); SI units come from the metric itself.
 _ROWS = (
@@ -74,7 +74,7 @@ def render_simulation(result, console: Console, strict: bool = False,
         m = result.metrics.get(key)
         if m is None or (key in _OPTIONAL and (m.value is None or not sc.events)):
             continue
-        t.add_row(label, _fmt(m.value, m.unit, disp), "" if disp == "1" else disp)
+        t.add_row(label, _fmt(m.value, m.unit, disp), engineering_unit(disp))
     console.print(t)
     c = Table(title="Checks", show_header=True, header_style="bold")
     c.add_column("check")

@@ -51,6 +51,10 @@ SIZING_ROWS: dict[str, tuple[str, str, str, str]] = {
 }
 
 
+#: Rows of the pump-loss hold, sized only for ``[accumulator] hold_time``: "—" without one
+#: (a 0 there would read as a result).
+NO_HOLD_ROWS = frozenset({"accumulator_volume_hold", "accumulator_hold_pressure"})
+
 #: Rows shown for a differential cylinder only (φ > 1; docs/model.md §2 "Differential
 #: cylinders"), after the rows above.
 DIFFERENTIAL_ROWS: dict[str, tuple[str, str, str, str]] = {
@@ -77,17 +81,19 @@ DIFFERENTIAL_ROWS: dict[str, tuple[str, str, str, str]] = {
 
 def pretty_unit(unit: str) -> str:
     """``"m**3/(s*Pa**0.5)"`` → ``"m³/(s·√Pa)"``; ``"1"`` → ``"–"``."""
-    if unit == "1":
-        return "–"
-    return (unit.replace("*Pa**0.5", "·√Pa").replace("**2", "²").replace("**3", "³")
-            .replace("*", "·"))
+    from hydsize.units import engineering_unit
+
+    return "–" if unit == "1" else engineering_unit(unit)
 
 
 def _fmt(v: float) -> str:
     return f"{v:.4g}" if 1e-3 <= abs(v) < 1e5 or v == 0 else f"{v:.3e}"
 
 
-def sizing_table(s: SizingResult, title: str = "Sizing (Furst & De Negri, docs/model.md §2)") -> Table:
+def sizing_table(s: SizingResult, title: str = "Sizing (Furst & De Negri, docs/model.md §2)",
+                 *, hold_time: float | None = None) -> Table:
+    """The sizing as a table; ``hold_time`` [s]: the requirements' ``[accumulator]
+    hold_time`` (None: none set, the hold rows say so instead of showing 0)."""
     t = Table(title=title, title_justify="left")
     t.add_column("symbol")
     t.add_column("quantity")
@@ -100,15 +106,25 @@ def sizing_table(s: SizingResult, title: str = "Sizing (Furst & De Negri, docs/m
     if s.cylinder_area_ratio > 1.0:
         rows["omega_h"] = ("ω_h,min", "lowest hydraulic natural frequency over the stroke",
                            "rad/s", "(D.8)")
+    # the hold part is sized only for an [accumulator] hold_time, and only once the servo
+    # valve's leakage is known (its hold pressure is then > 0: a hold needs a load)
+    why = ("no hold_time set" if hold_time is None else
+           "unknown: the servo valve gives no leakage data" if s.accumulator_hold_pressure == 0.0
+           else "")
     for name, (sym, desc, unit, eq) in rows.items():
+        if why and name in NO_HOLD_ROWS:
+            t.add_row(sym, desc, "—", "", why)
+            continue
         v = getattr(s, name)
         shown = to_unit(v, SIZING_UNITS[name], unit) if unit != "1" else v
+        if why and name == "accumulator_volume_required":
+            eq = f"motion only ({why})"
         t.add_row(sym, desc, _fmt(shown), pretty_unit(unit), eq)
     return t
 
 
-def render_sizing(s: SizingResult, console: Console) -> None:
-    console.print(sizing_table(s))
+def render_sizing(s: SizingResult, console: Console, *, hold_time: float | None = None) -> None:
+    console.print(sizing_table(s, hold_time=hold_time))
     ratio = s.omega_h / s.omega_n
     console.print(
         f"ω_h / ω_n = {ratio:.3g} (hydraulic natural frequency of the cylinder over the wanted "
@@ -132,7 +148,8 @@ def render_size(built: BuiltDesign, catalog: Catalog, output: Path | None,
         if output is not None:
             console.print(f"design written to {output}")
         return
-    render_sizing(built.selection.sizing, console)
+    render_sizing(built.selection.sizing, console,
+                  hold_time=built.requirements.accumulator_hold_time)
     console.print()
     render_overrides(catalog, console)
     render_selection(built.selection, console, catalog, strict_unknown=strict_unknown,

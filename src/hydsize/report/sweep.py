@@ -10,7 +10,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-from hydsize.units import to_unit
+from hydsize.units import engineering_unit, to_unit
 
 #: SI unit → display unit of the summary table.
 DISPLAY = {"Pa": "bar", "m": "mm", "m**3/s": "L/min", "m**3": "cm**3"}
@@ -92,7 +92,7 @@ def render_sweep(summary: Mapping[str, Any], keys: list[str], console: Console) 
         unit = m["unit"]
         lim = m.get("limit")
         within = m.get("within_limit")
-        t.add_row(name, DISPLAY.get(unit, unit) + (" abs" if name.endswith(("_abs", "inlet_pressure_min")) else ""),
+        t.add_row(name, engineering_unit(DISPLAY.get(unit, unit)) + (" abs" if name.endswith(("_abs", "inlet_pressure_min")) else ""),
                   *(_fmt(m[k], unit) for k in ("min", "median", "p95", "max")),
                   ("≤ " if m.get("limit_kind") == "max" else "≥ ") + _fmt(lim, unit)
                   if lim is not None else "—",

@@ -9,7 +9,7 @@ of a process settles, once and thread-safely, where the compiled entry points co
    version><extension suffix>``, built when hydsize was installed (``hatch_build.py``);
 2. else **the cache folder's ahead-of-time module** (``aot/`` in the folder below), built by
    the first process that needs it (``numba.pycc``; a C compiler and the Python headers,
-   once, about 10 s);
+   once, 10–60 s);
 3. else **numba's JIT**, with its on-disk cache in the same folder: when no module can be
    built (the reason is said once and remembered in ``aot/unavailable.txt``), or when
    ``HYDSIZE_COMPILE=jit`` is set.
@@ -369,6 +369,12 @@ def _cache() -> str | None:
     return _State.cache_dir
 
 
+#: What the first compilation takes, as said on stderr: about 10 s measured on an idle
+#: 2-core machine, 31.6 s (issue 20) and 49–56 s on loaded ones; the install-time compile
+#: makes it rare.
+COMPILE_TIME_RANGE = "10–60 s"
+
+
 def _notice(text: str) -> None:
     warnings.warn(CompileNotice(text), stacklevel=3)
 
@@ -388,8 +394,8 @@ def _announce_compiling() -> None:
     elif _mode_variable() not in ("cache", "jit") and any(PACKAGE_FOLDER.glob(_AOT_PREFIX + "*")):
         why = (" (the module compiled at install is for other sources or another NumPy: the "
                "sources were edited or NumPy changed since)")
-    _notice("hydsize: compiling the simulation model, once on this machine (kept for later "
-            f"runs); this takes about 10 s{why} …")
+    _notice("hydsize: compiling the simulation model — once: later runs on this machine load "
+            f"it at once; this takes {COMPILE_TIME_RANGE} (longer on a busy machine){why} …")
 
 
 def compiled(fn: Callable[..., Any]) -> Callable[..., Any]:
