@@ -12,6 +12,7 @@ from hydsize.cli.base import (
     EXIT_PASS,
     CatalogOpt,
     ExampleOpt,
+    ForceOpt,
     JsonOpt,
     StrictOpt,
     _print_json,
@@ -27,7 +28,7 @@ from hydsize.cli.common import (
 )
 
 #: Library keys of the errors → this command's option names.
-OPTIONS = option_names("position", "load", "step", "out")
+OPTIONS = option_names("position", "load", "step", "out", "force")
 
 
 @app.command("analyze")
@@ -57,6 +58,7 @@ def analyze_cmd(
     catalog: CatalogOpt = None,
     json_out: JsonOpt = False,
     strict: StrictOpt = False,
+    force: ForceOpt = False,
 ) -> None:
     """Linearise the circuit at its hold equilibrium: modes, bandwidth, margins, step.
 
@@ -75,6 +77,10 @@ def analyze_cmd(
 
     options = AnalyzeOptions.from_values(position=position, load=load, step=step, out=out,
                                          strict=strict)
+    if force:
+        import dataclasses
+
+        options = dataclasses.replace(options, force=True)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "analyze")
     result = analyze_design(loaded, options)

@@ -187,6 +187,11 @@ CatalogOpt = Annotated[
                  help="Add a catalogue file or folder of *.toml (repeatable); "
                  "a user part with a bundled part's id overrides it."),
 ]
+ForceOpt = Annotated[
+    bool, typer.Option("--force", help="Replace an existing output (atomically, once the "
+                       "new one is complete); without it hydsize refuses to overwrite "
+                       "(docs/cli.md §5).")
+]
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object with SI values to stdout.")
 ]

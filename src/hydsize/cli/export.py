@@ -11,6 +11,7 @@ from hydsize.cli.base import (
     EXIT_PASS,
     CatalogOpt,
     ExampleOpt,
+    ForceOpt,
     JsonOpt,
     _print_json,
     _stdout,
@@ -28,7 +29,7 @@ from hydsize.errors import InputError
 from hydsize.simulation.scenario_names import PROFILES
 
 #: Library keys of the errors → this command's option names.
-OPTIONS = option_names("hopsan", "scenario", "strict")
+OPTIONS = option_names("hopsan", "scenario", "strict", "force")
 
 
 @app.command("export")
@@ -58,6 +59,7 @@ def export_cmd(
                            "equivalent is an error (exit 2, nothing written) instead of a "
                            "warning.")
     ] = False,
+    force: ForceOpt = False,
 ) -> None:
     """Export the design as a Hopsan model that starts at its pressurised hold.
 
@@ -74,7 +76,7 @@ def export_cmd(
     from hydsize.report.hopsan import render_hopsan_export, render_no_equivalent
     from hydsize.workflows.export import ExportOptions, export
 
-    options = ExportOptions(hopsan=hopsan, scenario=scenario, strict=strict)
+    options = ExportOptions(hopsan=hopsan, scenario=scenario, strict=strict, force=force)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "export")
     result = export(loaded, options)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -12,6 +13,7 @@ from hydsize.cli.base import (
     EXIT_PASS,
     CatalogOpt,
     ExampleOpt,
+    ForceOpt,
     StrictOpt,
     app,
     err_console,
@@ -25,7 +27,7 @@ from hydsize.cli.common import (
 )
 
 #: Library keys of the errors → this command's option names.
-OPTIONS = option_names("output", "format")
+OPTIONS = option_names("output", "format", "force")
 
 
 @app.command("report")
@@ -45,6 +47,7 @@ def report_cmd(
     ] = "html",
     catalog: CatalogOpt = None,
     strict: StrictOpt = False,
+    force: ForceOpt = False,
 ) -> None:
     """Write the calculation sheet of a design: requirements, sizing (4.x), selection,
     parts with sources, simulation verdicts and plots, linear analysis, provenance.
@@ -62,13 +65,20 @@ def report_cmd(
         sheet_input_from_file,
     )
 
-    options = ReportOptions(output=output, format=fmt, strict=strict)  # type: ignore[arg-type]
+    options = ReportOptions(output=output, format=fmt, strict=strict,  # type: ignore[arg-type]
+                            force=force)
     cat = _catalog(catalog)
     _one_source(design, example, "report", "a design file", "DESIGN.toml")
     source = (sheet_input_from_file(design) if design is not None
               else example_sheet_input(example or "", cat))
-    result = report(source, cat, options)
+    if sys.stderr.isatty():  # the sheet simulates and linearises: seconds
+        with err_console.status("computing the sheet: selection, simulation, linear "
+                                "analysis, plots …"):
+            result = report(source, cat, options)
+    else:
+        result = report(source, cat, options)
     err_console.print(f"wrote {', '.join(map(str, result.written))}")
     render_unknown(result.unknown, strict, err_console)
-    render_report_verdict(result.accepted, result.unknown, strict, err_console)
+    render_report_verdict(result.accepted, result.unknown, strict, err_console,
+                          failed=result.failed)
     raise typer.Exit(code=EXIT_PASS if result.accepted else EXIT_FAIL)

@@ -16,6 +16,7 @@ from hydsize.cli.base import (
     EXIT_PASS,
     CatalogOpt,
     ExampleOpt,
+    ForceOpt,
     JsonOpt,
     StrictOpt,
     _print_json,
@@ -41,7 +42,7 @@ if TYPE_CHECKING:  # imported lazily at run time: `hydsize --help` stays fast
 
 #: Library keys of the errors → this command's option names.
 OPTIONS = option_names("scenario", "duration", "load", "initial", "rtol", "out", "altitude",
-                       "fluid_temperature", "envelope", "assumptions", "strict",
+                       "fluid_temperature", "envelope", "assumptions", "strict", "force",
                        event="--event")
 
 
@@ -119,6 +120,7 @@ def simulate_cmd(
     catalog: CatalogOpt = None,
     json_out: JsonOpt = False,
     strict: StrictOpt = False,
+    force: ForceOpt = False,
 ) -> None:
     """Simulate the whole circuit in time and verify settling time and reservoir pressure.
 
@@ -137,6 +139,10 @@ def simulate_cmd(
         scenario=scenario, events=event or (), duration=duration, load=load, initial=initial,
         rtol=rtol, altitude=altitude, fluid_temperature=fluid_temperature, out=out,
         assumptions=assumptions, strict=strict)
+    if force:
+        import dataclasses
+
+        options = dataclasses.replace(options, force=True)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "simulate")
     if envelope:

@@ -13,6 +13,7 @@ from hydsize.cli.base import (
     EXIT_PASS,
     CatalogOpt,
     ExampleOpt,
+    ForceOpt,
     JsonOpt,
     StrictOpt,
     _print_json,
@@ -36,7 +37,8 @@ if TYPE_CHECKING:  # imported lazily at run time: `hydsize --help` stays fast
 
 
 #: Library keys of the errors → this command's option names.
-OPTIONS = option_names("objective", "jobs", "scheduler", "settling_margin", "verify",
+OPTIONS = option_names("objective", "jobs", "scheduler", "settling_margin", "verify", "force",
+                       output="--output",
                        scenarios="--scenario")
 
 
@@ -55,6 +57,7 @@ def size_cmd(
     catalog: CatalogOpt = None,
     json_out: JsonOpt = False,
     strict: StrictOpt = False,
+    force: ForceOpt = False,
     verify: Annotated[
         bool, typer.Option("--verify", help="Search the candidate designs, design each one's "
                            "gain and verify it by simulation; exit 1 when none verifies "
@@ -122,12 +125,12 @@ def size_cmd(
     cat = _catalog(catalog)
     if verify:
         _size_verify(req, cat, output, json_out, objective, scenario or [], jobs,
-                     scheduler, settling_margin, strict)
+                     scheduler, settling_margin, strict, force)
     elif objective != "power" or scenario or jobs is not None or scheduler is not None \
             or settling_margin is not None:
         raise InputError("--objective, --scenario, --jobs, --scheduler and --settling-margin "
                          "need --verify", key="--verify", hint="Add --verify")
-    result = size_design(req, cat, SizeOptions(output=output, strict=strict))
+    result = size_design(req, cat, SizeOptions(output=output, strict=strict, force=force))
     if json_out:
         _print_json(result.to_json())
     else:
@@ -146,7 +149,7 @@ def size_cmd(
 def _size_verify(requirements: RequirementsFile, cat: Catalog, output: Path | None,
                  json_out: bool, objective: str, scenarios: list[str], jobs: int | None,
                  scheduler: str | None, settling_margin: str | None,
-                 strict: bool = False) -> None:
+                 strict: bool = False, force: bool = False) -> None:
     """``size --verify`` (docs/verify.md): search, verify, rank; exit 0 or 1."""
     from hydsize.report.search import render_verify
     from hydsize.workflows.verify import VerifyOptions, verify
@@ -154,6 +157,10 @@ def _size_verify(requirements: RequirementsFile, cat: Catalog, output: Path | No
     options = VerifyOptions.from_values(objective=objective, scenarios=scenarios, jobs=jobs,
                                         scheduler=scheduler, settling_margin=settling_margin,
                                         output=output, strict=strict)
+    if force:
+        import dataclasses
+
+        options = dataclasses.replace(options, force=True)
     if not json_out and sys.stderr.isatty():
         from hydsize.report.progress import search_progress
 

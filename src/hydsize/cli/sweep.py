@@ -13,6 +13,7 @@ from hydsize.cli.base import (
     EXIT_PASS,
     CatalogOpt,
     ExampleOpt,
+    ForceOpt,
     JsonOpt,
     _print_json,
     _stdout,
@@ -29,7 +30,8 @@ from hydsize.cli.common import (
 from hydsize.errors import InputError
 
 #: Library keys of the errors → this command's option names.
-OPTIONS = option_names("vary", "jobs", "scheduler", "out", "resume", spec="SPEC.toml")
+OPTIONS = option_names("vary", "jobs", "scheduler", "out", "resume", "force",
+                       spec="SPEC.toml")
 
 
 @app.command("sweep")
@@ -73,6 +75,7 @@ def sweep_cmd(
     ] = True,
     catalog: CatalogOpt = None,
     json_out: JsonOpt = False,
+    force: ForceOpt = False,
 ) -> None:
     """Run many simulations of a design with parameters varied (grid, Monte Carlo, LHS, Sobol').
 
@@ -92,7 +95,8 @@ def sweep_cmd(
                          expected="DESIGN.toml [SPEC.toml], or --example NAME [SPEC.toml]")
     design = None if example is not None else (given.pop(0) if given else None)
     options = SweepOptions(spec=given[0] if given else None, vary=tuple(vary or ()), jobs=jobs,
-                           scheduler=scheduler, out=out, resume=resume, plots=plots)
+                           scheduler=scheduler, out=out, resume=resume, plots=plots,
+                           force=force)
     cat = _catalog(catalog) if example is not None else None
     loaded = _design_arg(design, example, cat, "sweep")
 

@@ -13,19 +13,52 @@ from pathlib import Path
 from hydsize.atomic import folder_atomic
 from hydsize.errors import InputError
 
+#: What every refusal to overwrite says (the same rule for every writer, issue 20).
+OVERWRITE_HINT = "hydsize never overwrites results unasked: name a new one, or pass `force`"
 
-def check_new_folder(out_dir: Path, *, parent_must_exist: bool = True) -> None:
-    """A folder that does not exist yet (in an existing folder, unless
-    ``parent_must_exist`` is False: then the parents are made); else :class:`InputError`
-    (nothing written)."""
+
+def check_new_folder(out_dir: Path, *, parent_must_exist: bool = True,
+                     force: bool = False, marker: str | None = None) -> None:
+    """A folder that does not exist yet, or with ``force`` an existing folder (replaced
+    once the new one is complete), in an existing folder unless ``parent_must_exist`` is
+    False (then the parents are made); else :class:`InputError` (nothing written).  A file
+    in the folder's place is refused even with ``force``, and so is a folder without the
+    file ``marker`` (the command's own results: ``force`` never deletes other folders)."""
     out_dir = Path(out_dir)
-    if out_dir.exists():
+    if out_dir.exists() and not out_dir.is_dir():
+        raise InputError("is a file, not a folder", file=str(out_dir),
+                         expected="a folder for the outputs",
+                         hint="Name a folder; hydsize does not replace a file by a folder")
+    if out_dir.exists() and not force:
         raise InputError("the output folder exists already", file=str(out_dir),
-                         hint="Name a new folder; hydsize never overwrites results")
+                         hint=OVERWRITE_HINT)
+    if out_dir.exists() and marker is not None and not (out_dir / marker).is_file():
+        raise InputError("`force` replaces only a folder of this command's results",
+                         file=str(out_dir), expected=f"a folder holding {marker}",
+                         hint="Name a new folder")
     parent = out_dir.parent if str(out_dir.parent) else Path(".")
     if parent_must_exist and not parent.is_dir():
         raise InputError("the folder to create the output in does not exist",
                          file=str(out_dir), hint=f"Create {parent} first")
+
+
+def check_output_file(output: Path, *, force: bool = False, expected: str = "a file name",
+                      companions: tuple[Path, ...] = ()) -> None:
+    """A file to write: in an existing folder, not a folder itself, and new — or, with
+    ``force``, an existing file to replace (atomically); ``companions`` are written with it
+    (a Markdown sheet's folder of PNGs) and count as existing output too.  Else
+    :class:`InputError` (nothing written)."""
+    output = Path(output)
+    parent = output.parent if str(output.parent) else Path(".")
+    if output.is_dir():
+        raise InputError("is a folder, not a file", file=str(output), expected=expected)
+    if not parent.is_dir():
+        raise InputError("the folder to write the file in does not exist", file=str(output),
+                         hint=f"Create {parent} first")
+    existing = [p for p in (output, *companions) if p.exists()]
+    if existing and not force:
+        raise InputError("the output exists already", file=str(existing[0]),
+                         hint=OVERWRITE_HINT)
 
 
 def write_folder(out_dir: Path, files: Mapping[str, str | bytes]) -> list[Path]:

@@ -148,6 +148,26 @@ class Report:
     generated: str
     sections: list[Section]
 
+    def failures(self) -> list[str]:
+        """The sheet's failing verdicts, named as ``size``, ``check`` and ``simulate`` name
+        them: ``role.criterion`` of the chosen parts, ``section.check`` of the others."""
+        out: list[str] = []
+        for sec in self.sections:
+            for table in sec.tables:
+                col = table.status_column
+                if col is None:
+                    continue
+                for row in table.rows:
+                    if sec.key == "selection":
+                        if row[0].startswith("► "):
+                            out += [f"{table.role or 'selection'}.{h}"
+                                    for h, cell in zip(table.header[2:col], row[2:col],
+                                                       strict=True)
+                                    if cell.endswith(" FAIL")]
+                    elif row[col] == "FAIL":
+                        out.append(f"{sec.key}.{row[0]}")
+        return list(dict.fromkeys(out))
+
     def unknown(self) -> list[str]:
         """What the sheet leaves unknown: the chosen parts' criteria, the simulated and
         linear checks whose status is unknown, and sections that could not be computed."""

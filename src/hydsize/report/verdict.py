@@ -31,7 +31,9 @@ def render_warning(note: str, console: Console) -> None:
 
 
 def render_report_verdict(passed: bool, unknown: Sequence[str], strict: bool,
-                          console: Console) -> None:
-    """``hydsize report``'s verdict line: the one verdict it exits by."""
+                          console: Console, *, failed: Sequence[str] = ()) -> None:
+    """``hydsize report``'s verdict line: the one verdict it exits by, naming the verdicts
+    that fail (``failed``)."""
     console.print("verdict: " + ("PASS" if passed else "FAIL")
+                  + (f" ({', '.join(failed)})" if failed and not passed else "")
                   + (" (unknown criteria fail under --strict)" if strict and unknown else ""))

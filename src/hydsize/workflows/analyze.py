@@ -46,6 +46,7 @@ class AnalyzeOptions:
     step: float | None = None
     out: Path | None = None
     strict: bool = False
+    force: bool = False  #: replace an existing ``out`` folder (else it is refused)
     shown: tuple[object, object] = field(default=(None, None), compare=False, repr=False)
 
     def __post_init__(self) -> None:
@@ -132,7 +133,7 @@ def analyze(design: LoadedDesign, options: AnalyzeOptions | None = None) -> Anal
     if options.out is not None:
         from hydsize.io.folders import check_new_folder
 
-        check_new_folder(options.out)
+        check_new_folder(options.out, force=options.force, marker=ANALYSIS_JSON)
     from hydsize.analysis.analyze import check_operating_point
 
     pos = options.position
@@ -142,10 +143,12 @@ def analyze(design: LoadedDesign, options: AnalyzeOptions | None = None) -> Anal
     done = AnalyzeResult(design, result, options)
     if options.out is None:
         return done
-    return AnalyzeResult(design, result, options, write_analysis(done, options.out))
+    return AnalyzeResult(design, result, options,
+                         write_analysis(done, options.out, force=options.force))
 
 
-def write_analysis(analysis: AnalyzeResult, out_dir: Path) -> list[Path]:
+def write_analysis(analysis: AnalyzeResult, out_dir: Path, *, force: bool = False
+                   ) -> list[Path]:
     """The figures (PNG) and ``analysis.json`` as the new folder ``out_dir``, atomically."""
     import json
 
@@ -153,7 +156,7 @@ def write_analysis(analysis: AnalyzeResult, out_dir: Path) -> list[Path]:
     from hydsize.report.figures import figure_bytes
     from hydsize.report.figures.analysis import FIGURES
 
-    check_new_folder(out_dir)
+    check_new_folder(out_dir, force=force, marker=ANALYSIS_JSON)
     files: dict[str, str | bytes] = {name: figure_bytes(make(analysis.result), "png")
                                      for name, make in FIGURES}
     files[ANALYSIS_JSON] = json.dumps(analysis.document(), indent=2, default=str)

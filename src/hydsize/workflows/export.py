@@ -41,6 +41,7 @@ class ExportOptions:
     hopsan: Path | None = None
     scenario: str = "step"
     strict: bool = False
+    force: bool = False  #: replace an existing file (else it is refused)
 
     def __post_init__(self) -> None:
         if self.hopsan is None:
@@ -102,12 +103,9 @@ def export(design: LoadedDesign, options: ExportOptions) -> ExportResult:
     assert out is not None
     circuit = design.circuit()
     sc = export_scenario(options.scenario, design.requirements.max_step, key="scenario")
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():  # before the model is built: say so at once
-        raise InputError("the output folder does not exist", file=str(out),
-                         hint=f"Create {parent} first")
-    if out.is_dir():
-        raise InputError("is a folder, not a file", file=str(out), hint="Name a file to write")
+    from hydsize.io.folders import check_output_file
+
+    check_output_file(out, force=options.force, expected="OUT.hmf")  # before the model
     exported = build_hopsan_model(circuit, sc, source=design.file)
     if options.strict and exported.no_equivalent:
         first = exported.no_equivalent[0]

@@ -57,12 +57,16 @@ class ReportOptions:
         Run the assumption ledger of the design's stored ranges (``[assumptions]``) on the
         step train for the section "What the verdicts rest on" (default; False: the section
         says "not requested").
+    force : bool
+        Replace an existing output (atomically, once the new one is complete); without
+        it an existing output is refused (issue 20: the same rule for every writer).
     """
 
     output: Path | None = None
     format: ReportFormat = ReportFormat.HTML
     strict: bool = False
     assumptions: bool = True
+    force: bool = False
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "format",
@@ -134,6 +138,11 @@ class ReportResult:
         return self.sheet.verdict != "FAIL"
 
     @property
+    def failed(self) -> list[str]:
+        """The verdicts of the sheet that fail (``role.criterion``, ``simulation.check``)."""
+        return self.sheet.failures()
+
+    @property
     def unknown(self) -> list[str]:
         return self.sheet.unknown()
 
@@ -165,12 +174,11 @@ def report(source: SheetInput, catalog: Catalog, options: ReportOptions) -> Repo
     assert output is not None
     fmt = options.format
     parent = output.parent if str(output.parent) else Path(".")
-    if not parent.is_dir():
-        raise InputError("the output folder does not exist", file=str(output),
-                         hint=f"Create {parent} first")
-    if output.is_dir():
-        raise InputError("is a folder, not a file", file=str(output),
-                         expected=f"REPORT.{fmt.value}")
+    from hydsize.io.folders import check_output_file
+
+    check_output_file(output, force=options.force, expected=f"REPORT.{fmt.value}",
+                      companions=(parent / f"{output.stem}_files",)
+                      if fmt == ReportFormat.MARKDOWN else ())
     design = source.design
     selection = select_design(design.requirements, catalog)
     result = simulate(design).result

@@ -104,6 +104,7 @@ class SimulateOptions:
     out: Path | None = None
     assumptions: bool = False
     strict: bool = False
+    force: bool = False  #: replace an existing ``out`` folder (else it is refused)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "initial",
@@ -311,7 +312,8 @@ def simulate(design: LoadedDesign, options: SimulateOptions | None = None, *,
     if options.out is not None:
         from hydsize.io.folders import check_new_folder
 
-        check_new_folder(options.out, parent_must_exist=False)
+        check_new_folder(options.out, parent_must_exist=False, force=options.force,
+                         marker=SUMMARY_JSON)
     run = prepare(design, options)
     import hydsize.simulation  # its simulate is looked up when called (tests replace it)
 

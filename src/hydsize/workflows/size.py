@@ -26,10 +26,14 @@ class SizeOptions:
         is then marked failing).
     strict : bool
         Criteria whose data no catalogue gives count as failures.
+    force : bool
+        Replace an existing output (atomically, once the new one is complete); without
+        it an existing output is refused (issue 20: the same rule for every writer).
     """
 
     output: Path | None = None
     strict: bool = False
+    force: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -101,6 +105,10 @@ def size(requirements: RequirementsFile, catalog: Catalog,
     from hydsize.search.build import build_design
 
     options = options or SizeOptions()
+    if options.output is not None:
+        from hydsize.io.folders import check_output_file
+
+        check_output_file(options.output, force=options.force, expected="DESIGN.toml")
     req = requirements
     built = build_design(req.values, req.tables, req.source, catalog)
     if options.output is not None:

@@ -59,6 +59,7 @@ class SweepOptions:
     out: Path | None = None
     resume: bool = False
     plots: bool = True
+    force: bool = False  #: replace an existing ``out`` folder (else refused; not with resume)
 
     def __post_init__(self) -> None:
         if isinstance(self.spec, (str, PathLike)):
@@ -186,12 +187,13 @@ def sweep(design: LoadedDesign, options: SweepOptions, *,
         for note in notes:
             warnings.warn(note, InputWarning, stacklevel=2)
     out_dir = options.out_dir
-    check_out_dir(out_dir, options.resume)
+    check_out_dir(out_dir, options.resume, force=options.force)
     executor = make_executor(options.jobs, options.scheduler)
     interrupted = False
     try:
         outcome = run_sweep(the_plan, out_dir, executor=executor, resume=options.resume,
-                            plots=options.plots, on_start=on_start, on_result=on_result)
+                            plots=options.plots, on_start=on_start, on_result=on_result,
+                            force=options.force)
     except SweepInterrupted:
         interrupted = True
         stop_executor(executor)
@@ -202,8 +204,17 @@ def sweep(design: LoadedDesign, options: SweepOptions, *,
     return SweepResult(design, the_plan, outcome, options, tuple(notes))
 
 
-def check_out_dir(out_dir: Path, resume: bool) -> None:
-    """Before anything is written: a new folder, or with ``resume`` a sweep's folder."""
+def check_out_dir(out_dir: Path, resume: bool, *, force: bool = False) -> None:
+    """Before anything is written: a new folder (or with ``force`` an existing folder, to
+    be replaced), or with ``resume`` a sweep's folder."""
+    if force and resume:
+        raise InputError("`force` starts the sweep anew; `resume` continues it",
+                         key="force", hint="Pass one of them")
+    if force and not resume and out_dir.exists():
+        from hydsize.io.folders import check_new_folder
+
+        check_new_folder(out_dir, parent_must_exist=False, force=True, marker=PLAN_JSON)
+        return
     from hydsize.io.runs import RUNS_CSV
 
     if resume:
@@ -223,7 +234,8 @@ def check_out_dir(out_dir: Path, resume: bool) -> None:
 def run_sweep(plan: SweepPlan, out_dir: Path, *, executor: Any = None, jobs: int | None = None,
               chunksize: int | None = None, resume: bool = False, plots: bool = True,
               on_result: Callable[[RunResult], None] | None = None,
-              on_start: Callable[[list[RunResult], int], None] | None = None) -> SweepOutcome:
+              on_start: Callable[[list[RunResult], int], None] | None = None,
+              force: bool = False) -> SweepOutcome:
     """Run ``plan`` into ``out_dir`` (new; or, with ``resume``, an interrupted one).
 
     ``on_start``/``on_result`` as :func:`sweep`.  Ctrl-C raises :class:`SweepInterrupted`
@@ -234,7 +246,7 @@ def run_sweep(plan: SweepPlan, out_dir: Path, *, executor: Any = None, jobs: int
     from hydsize.io.runs import RUNS_CSV, Columns, CsvStream, read_results, write_table
     from hydsize.sweep.plan import SweepOutcome
 
-    check_out_dir(out_dir, resume)
+    check_out_dir(out_dir, resume, force=force)
     metric_units, check_names = result_fields()
     cols = Columns.make(plan.keys, plan.units, metric_units, check_names)
     plan_doc = {"hydsize_sweep": 1, "design": plan.design, "runs": len(plan),
@@ -247,6 +259,10 @@ def run_sweep(plan: SweepPlan, out_dir: Path, *, executor: Any = None, jobs: int
         done = [r for r in read_results(csv_path, cols) if r.run_id < len(plan)]
         write_table(csv_path, done, cols)  # drop a torn last row before appending
     else:
+        if force and out_dir.exists():  # a sweep's folder (checked): started anew
+            import shutil
+
+            shutil.rmtree(out_dir)
         out_dir.mkdir()
         write_text_atomic(out_dir / PLAN_JSON, json.dumps(plan_doc, indent=2) + "\n")
     finished = {r.run_id for r in done}

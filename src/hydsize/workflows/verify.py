@@ -49,6 +49,7 @@ class VerifyOptions:
     settling_margin: float | None = None
     output: Path | None = None
     strict: bool = False
+    force: bool = False  #: replace an existing ``output`` file (else it is refused)
 
     def __post_init__(self) -> None:
         from hydsize.search.objective import check_objective
@@ -161,6 +162,10 @@ def verify(requirements: RequirementsFile, catalog: Catalog,
     from hydsize.simulation.scenarios import scenario_named
 
     options = options or VerifyOptions()
+    if options.output is not None:
+        from hydsize.io.folders import check_output_file
+
+        check_output_file(options.output, force=options.force, expected="DESIGN.toml")
     req = requirements.values
     step_scenario(req)  # bad input before any simulation
     extra = [scenario_named(s, req.max_step, key="scenarios") for s in options.scenarios]
