@@ -97,8 +97,10 @@ def test_size_matches_the_cli_json(thesis: hydsize.Design) -> None:
     expected = {k: v for k, v in expected.items() if k not in ("unknown", "strict")}
     got = json.loads(json.dumps(thesis.to_json(), default=str))
     assert got == expected | {"design_file": None}
+    # the Design holds its document's values, stored to 7 significant digits
+    # (hydsize.io.design_file.STORED_DIGITS); --json prints the computed ones
     assert {k: v.value for k, v in thesis.sizing.items()} == pytest.approx(
-        {k: v["value"] for k, v in expected["sizing"].items()}, rel=1e-15)
+        {k: v["value"] for k, v in expected["sizing"].items()}, rel=5e-7, abs=1e-300)
 
 
 def test_thesis_sizing_values(thesis: hydsize.Design) -> None:

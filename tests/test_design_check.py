@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 
 from hydsize.catalog import load_catalog
 from hydsize.examples import example_text
-from hydsize.io.design_file import load_design
+from hydsize.io.design_file import SIZING_TOLERANCE, STORED_DIGITS, load_design
 from hydsize.io.requirements_file import parse_requirements
 from hydsize.search.build import build_design
 from hydsize.sizing import size_system
@@ -40,11 +40,13 @@ def as_built_design(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def test_round_trip_resizing_gives_the_same_numbers(as_built_design: Path) -> None:
-    """size → write → read → re-size: every sizing number identical (SI repr floats)."""
+    """size → write → read → re-size: every sizing number as stored, to the file's
+    precision (hydsize.io.design_file.STORED_DIGITS = 7 significant digits)."""
     d = load_design(as_built_design)
     cyl = d.parts["cylinder"]
     again = size_system(d.requirements, cyl.get("area"), cyl.get("area") * cyl.get("stroke"))
-    assert again.as_dict() == d.sizing
+    assert d.sizing == pytest.approx(again.as_dict(), rel=SIZING_TOLERANCE, abs=1e-300)
+    assert {k: float(f"{v:.{STORED_DIGITS}g}") for k, v in again.as_dict().items()} == d.sizing
 
 
 def test_design_is_self_contained(as_built_design: Path) -> None:
@@ -209,7 +211,9 @@ def test_catalog_commands() -> None:
 def test_library_build_matches_cli(as_built_design: Path) -> None:
     raw = tomllib.loads(example_text("thesis-as-built"))
     built = build_design(parse_requirements(raw), raw, "x", load_catalog())
-    assert built.selection.sizing.as_dict() == load_design(as_built_design).sizing
+    stored = load_design(as_built_design).sizing  # STORED_DIGITS significant digits
+    assert {k: float(f"{v:.{STORED_DIGITS}g}")
+            for k, v in built.selection.sizing.as_dict().items()} == stored
 
 
 def test_check_strict_fails_on_unknown_criteria(tmp_path: Path) -> None:

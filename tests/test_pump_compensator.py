@@ -96,7 +96,7 @@ def test_requirements_teach_sizing_and_selection_the_compensator(tmp_path):
     r = runner.invoke(app, ["size", str(req), "-o", str(d)])
     assert r.exit_code in (0, 1), r.stderr
     doc = tomllib.loads(d.read_text())
-    assert doc["settings"]["relief_setting"].startswith("7700000.0")  # 1.1 × 70 bar, Pa
+    assert doc["settings"]["relief_setting"] == "7700000 Pa"  # 1.1 × 70 bar
     assert doc["simulation"]["pump"]["control"] == "pressure-compensated"
     assert doc["simulation"]["pump"]["compensator_setting"] == "70 bar"
     assert doc["simulation"]["relief_valve"]["cracking_pressure"] == "77 bar"
