@@ -38,17 +38,17 @@ def search_progress(console: Console
     with Progress(console=console, transient=True) as bar:
         task = bar.add_task("searching", total=None)
         n = [0, 0]
-        where = ["candidates"]
+        where = ["searching"]  # a stage's name; the count is of simulations, not designs
 
         def on_result(res: Any) -> None:
             n[0] += 1
             n[1] += res.status == "ok" and res.passed is not False
             bar.update(task, completed=n[0], description=(
-                f"{where[0]}: {n[0]} simulations, {n[1]} passed"))
+                f"{where[0]}: {n[0]} simulations run, {n[1]} passed"))
 
         def on_stage(s: str) -> None:
             where[0] = s
-            bar.update(task, description=f"{s}: {n[0]} simulations, {n[1]} passed")
+            bar.update(task, description=f"{s}: {n[0]} simulations run, {n[1]} passed")
 
         yield on_result, on_stage
 

@@ -67,6 +67,7 @@ def render_search(result: SearchResult, console: Console, show: int = 10) -> Non
                   f"designs simulated ({result.simulations} simulations, "
                   f"{result.wall_time:.1f} s), {len(verified)} verified; objective "
                   f"{result.objective}; scenarios {', '.join(result.scenarios)}")
+    _explain(result, console)
     c = result.counts
     console.print(f"candidates: {c.get('combinations', 0)} combinations, "
                   f"{c.get('pruned_static', 0)} pruned (static failure beyond "
@@ -108,6 +109,15 @@ def render_search(result: SearchResult, console: Console, show: int = 10) -> Non
                       f"{_bar(_metric(o, 'reservoir_pressure_max'))} / {_bar(rating)}",
                       _bar(_metric(o, "pump_inlet_pressure_min")), rob_cell)
         console.print(t)
+        short = [verified.index(g[0]) + 1 for g in groups[:show]
+                 if g[0].rule is not None and g[0].settling_margin < result.settling_margin - 1e-9]
+        if short:
+            console.print(
+                f"note: the rank is by the objective alone: rank{'s' if len(short) > 1 else ''}"
+                f" {', '.join(map(str, short))} settle{'s' if len(short) == 1 else ''} within "
+                f"t_s (the verdict) but miss the asked {result.settling_margin:.0%} margin — "
+                "the designed gain reached the bound the search allows it (docs/verify.md §2); "
+                "--objective margin ranks by the margin")
         if len(groups) > show:
             console.print(f"… and {len(groups) - show} more (--json lists every design)")
         for g in groups[:show]:
@@ -167,6 +177,19 @@ def render_verify(result: SearchResult, catalog: Any, output: Path | None, writt
     console.print("verdict: " + ("PASS" if ok else "FAIL")
                   + (" (unknown verdicts fail under --strict: " + ", ".join(unknown) + ")"
                      if strict and unknown and result.verified else ""))
+
+
+def _explain(result: SearchResult, console: Console) -> None:
+    """What the ranking means: the objective, and the settling margin the gains are designed
+    for (the verdict itself is the settling time within t_s)."""
+    from hydsize.search.objective import OBJECTIVES
+
+    what = OBJECTIVES.get(result.objective, str(result.objective))  # type: ignore[call-overload]
+    console.print(f"objective {result.objective}: ranks the verified designs by {what}")
+    console.print(f"settling margin {result.settling_margin:.0%}: each design's gain K_P is "
+                  f"designed to settle the worst step within (1 − {result.settling_margin:.0%})"
+                  "·t_s; a design passes when it settles within t_s, so one whose gain is "
+                  "bounded may pass short of the margin (its cell says the target)")
 
 
 def _settling_cell(o: DesignOutcome, target: float) -> str:
