@@ -381,7 +381,9 @@ def test_strict_is_the_same_in_every_command(passing: tuple[Path, Path], tmp_pat
              "report": ["--catalog", str(user), "-o", str(tmp_path / "r.html")],
              "simulate": [], "analyze": []}[command]
     plain = run(command, *target, *extra)
-    strict = run(command, *target, *extra, "--strict")
+    # the report's file exists by now: replacing it needs --force (docs/cli.md §5)
+    strict = run(command, *target, *extra, "--strict", *(["--force"] if command == "report"
+                                                         else []))
     assert plain.exit_code == 0, (plain.stdout[-1500:], plain.stderr)
     unknown_shown = "unknown (" in plain.stdout + plain.stderr
     assert strict.exit_code == (1 if unknown_shown else 0), strict.stdout[-1500:]

@@ -446,7 +446,8 @@ def test_cli_writes_the_model_and_prints_the_mapping(tmp_path: Path) -> None:
     assert {m["variable"] for m in doc["mapping"]} >= {"x_c", "p_S", "p_T", "p_in", "x_R"}
     assert all({"part", "kind", "hydsize", "hopsan"} <= set(d) for d in doc["differences"])
     ET.fromstring(out.read_text(encoding="utf-8"))
-    r = run("export", "--example", "thesis-as-built", "--hopsan", str(out))
+    # an existing file is replaced only with --force (docs/cli.md §5)
+    r = run("export", "--example", "thesis-as-built", "--hopsan", str(out), "--force")
     assert r.exit_code == 0, r.stderr
     assert "Load#P1#Position" in r.stdout and "relief valve poppet" in r.stdout
 
@@ -469,7 +470,7 @@ def test_cli_no_equivalent_warns_and_strict_refuses(tmp_path: Path) -> None:
     assert "warning: relief valve has no Hopsan equivalent" in " ".join(r.stderr.split())
     assert out.exists()
     out.write_text("old", encoding="utf-8")
-    r = run("export", str(design), "--hopsan", str(out), "--strict")
+    r = run("export", str(design), "--hopsan", str(out), "--strict", "--force")
     assert r.exit_code == 2
     msg = " ".join(r.stderr.split())
     assert "simulation.relief_valve.area_law" in msg and "no Hopsan equivalent" in msg

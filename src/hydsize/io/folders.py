@@ -53,7 +53,7 @@ def check_output_file(output: Path, *, force: bool = False, expected: str = "a f
     if output.is_dir():
         raise InputError("is a folder, not a file", file=str(output), expected=expected)
     if not parent.is_dir():
-        raise InputError("the folder to write the file in does not exist", file=str(output),
+        raise InputError("the output folder does not exist", file=str(output),
                          hint=f"Create {parent} first")
     existing = [p for p in (output, *companions) if p.exists()]
     if existing and not force:
