@@ -4,6 +4,7 @@ and the options several commands declare alike."""
 from __future__ import annotations
 
 import json
+import os
 import sys
 from collections.abc import Callable, Mapping
 from functools import wraps
@@ -36,13 +37,42 @@ app = typer.Typer(
     rich_markup_mode=None,  # help text keeps its literal "[s]", "[N]" units
 )
 
+def _argument_placeholder() -> None:
+    """An argument's ``metavar`` is its whole placeholder in ``--help`` (typer otherwise
+    adds the Python type after it: ``[DESIGN.toml] [SPEC.toml] <list[Path]>``)."""
+    from typer.core import TyperArgument
+
+    shown = TyperArgument.display_type_rich
+
+    def display_type_rich(self: TyperArgument, ctx: Any) -> str | None:
+        return None if self.metavar else shown(self, ctx)
+
+    TyperArgument.display_type_rich = display_type_rich  # type: ignore[method-assign,assignment]
+
+
+_argument_placeholder()
 F = TypeVar("F", bound=Callable[..., Any])
 err_console = Console(stderr=True, highlight=False)
 
 
+#: Width of the output when piped and ``COLUMNS`` is not set [characters].  Every table also
+#: fits 80 columns (tests/test_table_widths.py), so a narrower ``COLUMNS`` only wraps more.
+PIPED_WIDTH = 120
+
+
+def output_width() -> int | None:
+    """The output's width: the terminal's (None: rich asks it), else ``COLUMNS`` when it is
+    a number ≥ 40, else :data:`PIPED_WIDTH`."""
+    if sys.stdout.isatty():
+        return None
+    cols = os.environ.get("COLUMNS", "")
+    return int(cols) if cols.isdigit() and int(cols) >= 40 else PIPED_WIDTH
+
+
 def _stdout() -> Console:
-    # tables stay readable when piped: rich would otherwise fall back to 80 columns
-    return Console(highlight=False, width=None if sys.stdout.isatty() else 120)
+    from hydsize.report.tables import FittingConsole  # every table fits (nothing cut)
+
+    return FittingConsole(highlight=False, width=output_width())
 
 
 #: Exit statuses of every command (docs/cli.md, README).
@@ -141,15 +171,26 @@ def main(
     _state["debug"] = debug
 
 
+def _complete_example(incomplete: str) -> list[str]:
+    """Shell completion of --example: the bundled examples' names."""
+    return [n for n in EXAMPLES if n.startswith(incomplete)]
+
+
 ExampleOpt = Annotated[
     str | None,
-    typer.Option("--example", "-e", help="Use a bundled example instead of a file: "
-                 + ", ".join(EXAMPLES) + "."),
+    typer.Option("--example", "-e", metavar="NAME", autocompletion=_complete_example,
+                 help="Use a bundled example instead of a file: " + ", ".join(EXAMPLES) + "."),
 ]
 CatalogOpt = Annotated[
     list[Path] | None,
-    typer.Option("--catalog", "-c", help="Add a catalogue file or folder of *.toml (repeatable); "
+    typer.Option("--catalog", "-c", metavar="FILE|FOLDER",
+                 help="Add a catalogue file or folder of *.toml (repeatable); "
                  "a user part with a bundled part's id overrides it."),
+]
+ForceOpt = Annotated[
+    bool, typer.Option("--force", help="Replace an existing output (atomically, once the "
+                       "new one is complete); without it hydsize refuses to overwrite "
+                       "(docs/cli.md §5).")
 ]
 JsonOpt = Annotated[
     bool, typer.Option("--json", help="Print one JSON object with SI values to stdout.")

@@ -26,6 +26,9 @@ class SizeOptions:
         is then marked failing).
     strict : bool
         Criteria whose data no catalogue gives count as failures.
+    force : bool
+        Replace an existing output (atomically, once the new one is complete); without
+        it an existing output is refused (issue 20: the same rule for every writer).
     custom : bool
         A reservoir or accumulator role no catalogue part fills gets a part designed to a
         procurement specification (docs/catalogs.md "Parts designed to specification");
@@ -34,6 +37,7 @@ class SizeOptions:
 
     output: Path | None = None
     strict: bool = False
+    force: bool = False
     custom: bool = True
 
 
@@ -106,6 +110,10 @@ def size(requirements: RequirementsFile, catalog: Catalog,
     from hydsize.search.build import build_design
 
     options = options or SizeOptions()
+    if options.output is not None:
+        from hydsize.io.folders import check_output_file
+
+        check_output_file(options.output, force=options.force, expected="DESIGN.toml")
     req = requirements
     built = build_design(req.values, req.tables, req.source, catalog, custom=options.custom)
     if options.output is not None:
