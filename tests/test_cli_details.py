@@ -70,7 +70,8 @@ def test_part_ids_are_never_cut_when_piped(args: tuple[str, ...]) -> None:
     else:
         # the part's id under its role, in the first column
         expected = [cell for line in shown.splitlines() if line.startswith("│")
-                    for cell in [line.split("│")[1].strip()] if cell in cat]
+                    for cell in [line.split("│")[1].strip()]
+                    if cell in cat or cell.startswith("custom-")]  # designed to specification
         assert len(expected) == len(ROLES)
     for pid in expected:
         assert pid in cat or pid.startswith("custom-")  # a part designed to specification

@@ -54,8 +54,8 @@ def test_an_existing_file_is_refused_and_kept(writer: str, design: Path, tmp_pat
 def test_force_replaces_a_file(design: Path, tmp_path: Path) -> None:
     target = tmp_path / "d.toml"
     target.write_text("old")
-    r = run("size", "--example", "thesis", "-o", str(target), "--force")
-    assert r.exit_code == 1  # the thesis's reservoir fails its rating
+    r = run("size", "--example", "thesis", "-o", str(target), "--force", "--no-custom")
+    assert r.exit_code == 1  # catalogue parts only: the thesis's reservoir fails its rating
     assert "[sizing]" in target.read_text()
     hmf = tmp_path / "m.hmf"
     hmf.write_text("old")

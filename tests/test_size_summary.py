@@ -31,7 +31,7 @@ def summary(stdout: str) -> str:
 
 
 def test_the_quick_start_ends_with_what_was_found_and_what_to_do() -> None:
-    r = run("size", "--example", "thesis")
+    r = run("size", "--example", "thesis", "--no-custom")  # catalogue parts only
     assert r.exit_code == 1
     text = summary(r.stdout)
     # the thesis's own parts: every role but the reservoir passes (thesis Table 4.7: the
