@@ -108,3 +108,15 @@ def test_an_unknown_details_level_is_refused(tmp_path: Path) -> None:
     assert r.exit_code == 2
     assert "--details" in r.stderr and "summary | parts | full" in r.stderr
     assert "Traceback" not in r.stderr and not out.exists()
+
+
+def test_the_real_custom_reservoir_is_summarised_by_its_defining_values() -> None:
+    """The thesis's reservoir designed to specification (SAE AS5586 Type A): the summary names
+    the standard and the specification's area ratio p_T/p_S = 2.8/70 = 0.04 (3.38), its bores,
+    stroke and rating in engineering units, never a raw table."""
+    r = run("size", "--example", "thesis")
+    assert r.exit_code == 0, r.output
+    (line,) = [x for x in summary(r.stdout).splitlines() if "designed to specification" in x]
+    assert "SAE AS5586 Type A" in line and "area_ratio 0.04" in line
+    assert "high_pressure_bore 49.18 mm" in line and "low_pressure_rated_pressure 3.5 bar" in line
+    assert "{" not in line and "**" not in line

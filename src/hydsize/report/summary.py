@@ -11,6 +11,7 @@ to do next, derived from the result alone (no text written for one example).
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -20,6 +21,7 @@ from rich.text import Text
 
 from hydsize.catalog.select import DesignSelection, RoleSelection
 from hydsize.requirements import ROLES
+from hydsize.units import engineering_unit
 
 
 def _role_name(role: str) -> str:
@@ -64,13 +66,40 @@ def _custom_text(role_json: Mapping[str, Any]) -> str:
     spec = role_json.get("specification")
     parts = [str(role_json.get("id") or "")]
     if isinstance(spec, Mapping) and spec:
-        shown = [f"{k} {v}" for k, v in list(spec.items())[:4]]
-        parts.append("specification: " + ", ".join(shown)
-                     + (", …" if len(spec) > 4 else ""))
+        values = spec.get("values")
+        values = values if isinstance(values, Mapping) else {
+            k: v for k, v in spec.items() if k != "standard"}
+        keys = [k for k in _SPEC_SHOWN if k in values] or list(values)[:4]
+        shown = [f"{k} {_spec_value(values[k])}" for k in keys]
+        standard = f"{spec['standard']}: " if spec.get("standard") else ""
+        parts.append("specification " + standard + ", ".join(shown)
+                     + (f", … ({len(values)} values: --json, the report's sheet)"
+                        if len(values) > len(keys) else ""))
     reason = role_json.get("custom_reason")
     if reason:
         parts.append(str(reason))
     return "; ".join(p for p in parts if p)
+
+
+#: The specification values the summary names, where a part has them (the rest: --json and
+#: the report's specification sheet): a reservoir's and an accumulator's defining figures.
+_SPEC_SHOWN = ("area_ratio", "high_pressure_bore", "low_pressure_bore", "stroke",
+               "low_pressure_rated_pressure", "gas_volume", "precharge_pressure",
+               "rated_pressure")
+_QUANTITY = re.compile(r"^\s*([-+]?[0-9.]+(?:[eE][-+]?[0-9]+)?)\s+(\S.*)$")
+
+
+def _spec_value(entry: Any) -> str:
+    """One specification value as shown: its ``value`` (4 significant digits, engineering
+    unit spelling) without its rule."""
+    value = entry.get("value") if isinstance(entry, Mapping) else entry
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    text = str(value)
+    match = _QUANTITY.match(text)
+    if match:
+        return f"{float(match.group(1)):.4g} {engineering_unit(match.group(2))}".strip()
+    return text
 
 
 def _example_name(source: str) -> str | None:
