@@ -395,7 +395,8 @@ class GainSearch:
             bound = (f"below {self.cap:.4g} V/m (the lowest gain found too high: "
                      f"{', '.join(reasons)}; docs/verify.md §2)")
         else:
-            bound = f"up to {self.gain_max:.4g} V/m (stability bound)"
+            bound = (f"up to {self.gain_max:.4g} V/m (the search's bound K_P,max: a small-signal "
+                     "estimate, not the loop's stability limit; docs/verify.md §2)")
         kept = ("the rule's gain kept" if self.gain not in self.results or
                 self.gain in self.cap_reasons else "the shortest settling kept")
         return (f"hydsize size --verify: no K_P {bound} settles within {self.target:.4g} s "

@@ -318,7 +318,7 @@ def _fix(name: str, v: float | None, lim: float | None, o: DesignOutcome,
         kmax = o.rule.proportional_gain_max if o.rule is not None else math.nan
         bound = (f"the lowest gain too high, {o.gain_cap:.4g} V/m ({o.gain_cap_reason})"
                  if o.gain_cap is not None and o.gain_cap < kmax
-                 else f"the stability bound {kmax:.4g} V/m")
+                 else f"the search's bound K_P,max {kmax:.4g} V/m")
         return (f"the worst step {got} > t_s = {o.settling_time_required:g} s even at the best "
                 f"gain found ({o.proportional_gain:.4g} V/m; searched up to {bound}): a servo "
                 "valve with a larger rated flow, or a higher supply pressure")
