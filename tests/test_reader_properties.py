@@ -136,6 +136,7 @@ SC_VALUE: st.SearchStrategy[Any] = st.one_of(
 @given(doc=st.dictionaries(SCENARIO_KEYS, SC_VALUE, max_size=5))
 @example(doc={"load": "9 kN"})
 @example(doc={"events": ["pump-start at 3 s"]})
+@example(doc={"name": "", "reference": "gust.csv"})  # a load CSV as the reference (found by CI)
 def test_any_scenario_file_gives_a_scenario_or_one_input_error(
         tmp_path_factory: pytest.TempPathFactory, doc: dict) -> None:
     folder = tmp_path_factory.mktemp("sc")

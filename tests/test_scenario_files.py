@@ -53,6 +53,22 @@ def test_bad_scenario_files_name_file_key_and_expected(tmp_path: Path, text: str
     assert str(info.value).startswith(str(tmp_path / "s.toml"))
 
 
+def test_a_bad_csv_is_named_from_the_scenario_key_that_points_to_it(tmp_path: Path) -> None:
+    """A load profile given as the reference, or a position profile as the load: the message
+    starts with the scenario file and its key, then names the CSV file's line and column."""
+    (tmp_path / "gust.csv").write_text("time [s],load [kN]\n0,6.88\n3,9\n", encoding="utf-8")
+    (tmp_path / "path.csv").write_text("time [s],position [mm]\n0,0\n3,10\n",
+                                       encoding="utf-8")
+    with pytest.raises(InputError) as info:
+        scenario(tmp_path, 'reference = "gust.csv"\n')
+    assert str(info.value).startswith(f"{tmp_path / 's.toml'} › reference: gust.csv › line 1, "
+                                      "column 2: bad unit for the position column")
+    with pytest.raises(InputError) as info:
+        scenario(tmp_path, 'load = "path.csv"\n')
+    assert str(info.value).startswith(f"{tmp_path / 's.toml'} › load: path.csv › line 1, "
+                                      "column 2: bad unit for the load column")
+
+
 def test_the_load_message_says_what_is_expected(tmp_path: Path) -> None:
     with pytest.raises(InputError, match=r'expected a constant force such as "9 kN", or a CSV '
                                          r"file 'time \[s\],load \[N\]'"):

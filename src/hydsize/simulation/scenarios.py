@@ -373,7 +373,10 @@ def _reference(spec: str, max_step: float, *, file: str, base: Path | None) -> S
             raise ScenarioError("the reference CSV file does not exist", file=file, key=key,
                                 value=str(path), expected=_REFERENCE_EXPECTED,
                                 hint="A relative path is read from the scenario file's folder")
-        return load_scenario_csv(path)
+        try:
+            return load_scenario_csv(path)
+        except InputError as exc:  # named where the user wrote it: the scenario file's key
+            raise _in_scenario_file(exc, path, file=file, key=key) from None
     hint = None
     if _force_or_none(spec) is not None:
         hint = "A force belongs in load = \"…\"; reference is the position to follow"
@@ -410,7 +413,12 @@ def _scenario_load(sc: Scenario, value: object, file: str, base: Path | None) ->
             raise ScenarioError("the load CSV file does not exist", file=file, key="load",
                                 value=str(lp), expected=_LOAD_EXPECTED,
                                 hint="A relative path is read from the scenario file's folder")
-        return _with_load_profile(sc, lp, file)
+        try:
+            return _with_load_profile(sc, lp, file)
+        except InputError as exc:
+            if exc.file == file:
+                raise
+            raise _in_scenario_file(exc, lp, file=file, key="load") from None
     force = _force_or_none(text)
     if force is None:
         try:  # the quantity's own message (a wrong unit, a refused character, ...)
@@ -423,6 +431,14 @@ def _scenario_load(sc: Scenario, value: object, file: str, base: Path | None) ->
     LOAD_FORCE.check(force, file=file, key="load", shown=text)
     return dataclasses.replace(sc, load_force=np.full(sc.time.shape, force),
                                provenance=sc.provenance + f"; constant load {text}")
+
+
+def _in_scenario_file(exc: InputError, path: Path, *, file: str, key: str) -> ScenarioError:
+    """A CSV file's error, named from the scenario file's key that points to it
+    (``s.toml › reference: gust.csv › line 1, column 2: …``)."""
+    where = f"{path.name} › {exc.key}: " if exc.key else f"{path.name}: "
+    return ScenarioError(where + exc.what, file=file, key=key, value=exc.value,
+                         expected=exc.expected, hint=exc.hint)
 
 
 def _with_load_profile(sc: Scenario, path: Path, file: str) -> Scenario:
