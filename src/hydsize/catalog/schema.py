@@ -508,6 +508,35 @@ def derived_values(role: str, data: Mapping[str, Any]) -> dict[str, tuple[float,
 
     Only fields whose inputs are all present are returned.  Used at load (against the
     stated derived values) and by the consistency tests.
+
+    The thesis's parts (Condessa 2024, Tables 4.1–4.7; docs/model.md §2 "Parts the thesis
+    selected") at the thesis's printed precision.  Table 4.1, the CGT3 50/22 annulus,
+    1.58e-3 m²:
+
+    >>> f"{derived_values('cylinder', {'bore': 0.050, 'rod': 0.022})['area'][0]:.3g}"
+    '0.00158'
+
+    The Moog 760C262A: 10 gpm at 1000 psi gives K_v 2.40e-7 (Table 4.3); its leakages,
+    1 L/min and 0.8 L/min at 21 MPa, give K_vin 3.637e-9 and 2.910e-9 m³/(s·√Pa), which the
+    thesis prints truncated as 3.63e-9 and 2.90e-9:
+
+    >>> v = derived_values("servo_valve", {
+    ...     "rated_flow": 10 * 6.309e-5, "rated_pressure_drop": 1000 * 6894.757,
+    ...     "internal_leakage_flow": 1e-3 / 60, "internal_leakage_pressure": 21e6,
+    ...     "pilot_leakage_flow": 0.8e-3 / 60, "pilot_leakage_pressure": 21e6})
+    >>> [f"{v[k][0]:.4g}" for k in ("flow_coefficient", "internal_leakage_coefficient",
+    ...                             "pilot_leakage_coefficient")]
+    ['2.403e-07', '3.637e-09', '2.91e-09']
+
+    The HYDAC SM50P-0.38's 12.7 mm inlet is 1.27e-4 m² (Table 4.6 prints 1.27e-3 m²:
+    docs/model.md §2 item 3), and the Parker 3810041's areas 1.9e-3 m² over 4.8e-2 m² give
+    the ratio 0.04 of Table 4.7 (0.0396 unrounded):
+
+    >>> f"{derived_values('accumulator', {'inlet_diameter': 0.0127})['inlet_area'][0]:.3g}"
+    '0.000127'
+    >>> r = derived_values("reservoir", {"low_pressure_area": 4.8e-2, "high_pressure_area": 1.9e-3})
+    >>> f"{r['area_ratio'][0]:.2g}", f"{r['area_ratio'][0]:.4f}"
+    ('0.04', '0.0396')
     """
     out: dict[str, tuple[float, str]] = {}
 
