@@ -20,8 +20,8 @@ from rich.console import Console
 from rich.text import Text
 
 from hydsize.catalog.select import DesignSelection, RoleSelection
+from hydsize.report.selection import format_value
 from hydsize.requirements import ROLES
-from hydsize.units import engineering_unit
 
 
 def _role_name(role: str) -> str:
@@ -97,8 +97,8 @@ def _spec_value(entry: Any) -> str:
         return f"{value:.4g}"
     text = str(value)
     match = _QUANTITY.match(text)
-    if match:
-        return f"{float(match.group(1)):.4g} {engineering_unit(match.group(2))}".strip()
+    if match:  # already in its display unit: formatted as every table formats a value
+        return format_value(float(match.group(1)), match.group(2), match.group(2))
     return text
 
 
