@@ -27,8 +27,6 @@ DISPLAY_UNITS = {
     "revolution/s": "rpm", "Hz": "Hz", "kg": "kg", "1": "1", KV_UNIT: KV_UNIT,
     "N/m": "N/mm", "radian": "degree", "V": "V", "W": "kW", "N*m": "N*m",
 }
-_PRETTY = {"cm**2": "cm²", "cm**3": "cm³", "mm**2": "mm²", KV_UNIT: "m³/(s·√Pa)", "1": "",
-           "N*m": "N·m", "degree": "°"}
 
 ROLE_TITLES = {
     "cylinder": "Cylinder", "pump": "Pump", "servo_valve": "Servo valve",
@@ -51,7 +49,7 @@ LIST_FIELDS = {
 
 def pretty_unit(unit: str) -> str:
     """A unit in engineering spelling (``m³/(s·√Pa)``, ``cm²``; "" for 1)."""
-    return _PRETTY.get(unit) or engineering_unit(unit)
+    return engineering_unit(unit)
 
 
 def format_value(value: float, si_unit: str, display: str | None = None) -> str:
