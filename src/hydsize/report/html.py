@@ -160,10 +160,7 @@ class Report:
                 for row in table.rows:
                     if sec.key == "selection":
                         if row[0].startswith("► "):
-                            out += [f"{table.role or 'selection'}.{h}"
-                                    for h, cell in zip(table.header[2:col], row[2:col],
-                                                       strict=True)
-                                    if cell.endswith(" FAIL")]
+                            out += _chosen_criteria(table, row, col, "FAIL")
                     elif row[col] == "FAIL":
                         out.append(f"{sec.key}.{row[0]}")
         return list(dict.fromkeys(out))
@@ -184,10 +181,7 @@ class Report:
                             continue
                         # each unknown criterion of the chosen part (whatever its overall
                         # result), named as size and check name it
-                        named = [f"{table.role or 'selection'}.{h}"
-                                 for h, cell in zip(table.header[2:col], row[2:col],
-                                                    strict=True)
-                                 if cell.endswith(" unknown")]
+                        named = _chosen_criteria(table, row, col, "unknown")
                         if not named and row[col] == "unknown":
                             named = [f"selection.{row[1]}"]
                         out += named
@@ -198,6 +192,14 @@ class Report:
             if sec.verdict == "unknown" and not found:
                 out.append(sec.key)
         return out
+
+
+def _chosen_criteria(table: Table, row: list[str], col: int, status: str) -> list[str]:
+    """The criteria of a chosen part's selection row whose cell reads ``status``, named
+    ``role.criterion`` as ``size`` and ``check`` name them."""
+    return [f"{table.role or 'selection'}.{h}"
+            for h, cell in zip(table.header[2:col], row[2:col], strict=True)
+            if cell.endswith(f" {status}")]
 
 
 def _pretty(unit: str) -> str:
