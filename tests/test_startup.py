@@ -158,7 +158,7 @@ def test_equilibrium_matches_scipy_hybr() -> None:
     p = thesis_as_built_parameters()
     hybr: list[np.ndarray] = []
 
-    def via_hybr(fun, x0):  # type: ignore[no-untyped-def]
+    def via_hybr(fun, x0, jac=None):  # type: ignore[no-untyped-def]
         s = optimize.root(fun, x0, method="hybr", options={"xtol": 1e-13})
         hybr.append(s.x)
         return roots.RootResult(s.x, True, str(s.message), "hybr")
@@ -166,6 +166,7 @@ def test_equilibrium_matches_scipy_hybr() -> None:
     a = run.simulate(p, step_train(0.05), duration=0.5)
     orig = run.solve_root
     run.solve_root = via_hybr
+    run._EQUILIBRIA.clear()  # solve it again, not the one kept from the first run
     try:
         b = run.simulate(p, step_train(0.05), duration=0.5)
     finally:

@@ -11,7 +11,7 @@ Plain numerics on floats and NumPy arrays: any layer may use it (the components 
 
 * :func:`brentq` — Brent's method on a bracket (Brent 1973, *Algorithms for Minimization
   without Derivatives*, ch. 4), translated from ``scipy.optimize.brentq``'s C code.
-* :func:`solve_root` — Newton's method with a forward-difference Jacobian and a
+* :func:`solve_root` — Newton's method with a given or a forward-difference Jacobian and a
   backtracking line search on ‖r‖² (Dennis & Schnabel 1996, *Numerical Methods for
   Unconstrained Optimization and Nonlinear Equations*, §6.3).
 """
@@ -91,28 +91,35 @@ class RootResult:
 
 
 def newton(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, *, ftol: float = 1e-12,
-           max_iter: int = 60) -> RootResult:
-    """Newton's method with a forward-difference Jacobian and backtracking.
+           max_iter: int = 60,
+           jac: Callable[[np.ndarray], np.ndarray] | None = None) -> RootResult:
+    """Newton's method with backtracking; the Jacobian ``jac(x)`` if given, else forward
+    differences.
 
     Converged when max |fun(x)| ≤ ``ftol`` (the residuals are expected to be scaled to
-    order one), or when a full Newton step no longer changes x (relative 1e-15).
+    order one), or, with max |fun(x)| ≤ 1000·``ftol`` (round-off), when a full Newton step
+    no longer changes x (relative 1e-15) or no step of the line search lowers ‖fun(x)‖.
     """
     x = np.array(x0, dtype=float)
     r = np.asarray(fun(x), dtype=float)
     n = x.size
-    jac = np.empty((r.size, n))
+    fd = np.empty((r.size, n))
     for it in range(max_iter):
         if not np.all(np.isfinite(r)):
             return RootResult(x, False, "non-finite residual", "newton")
         if np.max(np.abs(r)) <= ftol:
             return RootResult(x, True, f"converged in {it} Newton iterations", "newton")
-        for j in range(n):
-            h = math.sqrt(_EPS) * max(abs(x[j]), 1.0)
-            xj = x.copy()
-            xj[j] += h
-            jac[:, j] = (np.asarray(fun(xj), dtype=float) - r) / h
+        if jac is not None:
+            jm = np.asarray(jac(x), dtype=float)
+        else:
+            jm = fd
+            for j in range(n):
+                h = math.sqrt(_EPS) * max(abs(x[j]), 1.0)
+                xj = x.copy()
+                xj[j] += h
+                jm[:, j] = (np.asarray(fun(xj), dtype=float) - r) / h
         try:
-            step = np.linalg.solve(jac, -r)
+            step = np.linalg.solve(jm, -r)
         except np.linalg.LinAlgError:
             return RootResult(x, False, "singular Jacobian", "newton")
         norm0 = float(r @ r)
@@ -123,8 +130,10 @@ def newton(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, *, ftol: flo
             if np.all(np.isfinite(r_new)) and float(r_new @ r_new) < norm0:
                 break
             lam *= 0.5
-        else:
-            return RootResult(x, False, "line search failed", "newton")
+        else:  # no step lowers ‖r‖: converged to round-off if r is already that small
+            ok = bool(np.max(np.abs(r)) <= 1e3 * ftol)
+            return RootResult(x, ok, "line search failed" + (" at round-off" if ok else ""),
+                              "newton")
         if np.all(np.abs(x_new - x) <= 1e-15 * (1.0 + np.abs(x))):
             ok = bool(np.max(np.abs(r_new)) <= 1e3 * ftol)
             return RootResult(x_new, ok, "step below round-off", "newton")
@@ -132,9 +141,15 @@ def newton(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, *, ftol: flo
     return RootResult(x, False, f"no convergence in {max_iter} Newton iterations", "newton")
 
 
-def solve_root(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray) -> RootResult:
-    """A root of ``fun``: :func:`newton`, or scipy's MINPACK hybrid Powell method
+def solve_root(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray,
+               jac: Callable[[np.ndarray], np.ndarray] | None = None) -> RootResult:
+    """A root of ``fun``: :func:`newton` (with the Jacobian ``jac`` if given, then, should
+    that fail, with forward differences), or scipy's MINPACK hybrid Powell method
     (``scipy.optimize.root(method="hybr", xtol=1e-13)``) when Newton fails."""
+    if jac is not None:
+        sol = newton(fun, x0, jac=jac)
+        if sol.success:
+            return sol
     sol = newton(fun, x0)
     if sol.success:
         return sol

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import hashlib
 import math
 import time as _time
+from collections import OrderedDict
 from collections.abc import Callable
 from typing import Literal
 
@@ -31,6 +33,7 @@ from hydsize.simulation.solver import (
     STATUS_DONE,
     STATUS_MAX_STEPS,
     STATUS_STEP_TOO_SMALL,
+    evaluate_with_jacobian,
     integrate,
 )
 from hydsize.simulation.states import (
@@ -39,11 +42,12 @@ from hydsize.simulation.states import (
     EPS_PUMP,
     K_ACC_P0,
     K_ACC_VGREF,
+    K_KP,
     K_RV_K,
     K_RV_X0,
     K_SEAT_K,
-    N_SIGNALS,
     N_STATES,
+    N_WORK,
     P_A,
     P_B,
     P_IN,
@@ -128,6 +132,14 @@ _EQS = [X_C, V_C, P_A, P_B, U_C, DU_C, E_INT, P_S, X_R, V_R, V_ACC, P_RV, X_RV, 
         P_OUT, EPS_PUMP]
 
 
+#: Equilibria solved in this process, newest last (:func:`equilibrium_state`): at most
+#: :data:`EQUILIBRIUM_CACHE_SIZE`, keyed by everything the solve reads (issue 23 item 4).
+_EQUILIBRIA: OrderedDict[bytes, tuple[np.ndarray, float, float]] = OrderedDict()
+#: How many equilibria a process keeps (hydsize choice: a design's gain search and its
+#: scenarios, for every design of a search wave, with room to spare; 64 × 31 floats).
+EQUILIBRIUM_CACHE_SIZE = 64
+
+
 def equilibrium_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, x0: float,
                       load0: float) -> np.ndarray:
     """Pressurised static equilibrium at the initial reference (docs/simulation.md).
@@ -145,6 +157,19 @@ def equilibrium_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, 
     ``K_ACC_VGREF``) is moved to it, in place, so that the run's quick changes follow the
     adiabat through it (components/accumulator.py, the one gas law).  The seals' contact
     deflection z_R starts relaxed (0): p_T = p_S A_S/A_T holds exactly.
+
+    **Reuse between candidates** (issue 23 item 4).  With an integral gain K_i ≠ 0 the
+    equilibrium does not depend on the proportional gain: ∫e's balance makes the error
+    e = 0, so K_P·e vanishes from the controller's output (3.7) and K_i·∫e alone holds the
+    spool at its null.  The search's gain bisection simulates one circuit at up to
+    :data:`hydsize.search.controller.MAX_SIMULATIONS` gains; it solves the equilibrium once.
+    The solve is made with K_P = 0 whenever K_i ≠ 0, and the result is kept per process
+    (:data:`EQUILIBRIUM_CACHE_SIZE`) under a key of everything the solve reads — the
+    parameter vector with K_P set to 0, the starting guess and the scenario's arrays — so
+    the state returned is the same bit for bit whichever gain asked first, cached or not.
+    It is accepted for the caller's K_P only if its residuals with that K_P are as small as
+    the solve's tolerance; else the equilibrium is solved with the caller's K_P (not kept).
+    With K_i = 0 the error e = u/K_P depends on K_P, which then stays in the key.
     """
     amb = p.load.ambient_pressure
     rv = p.relief_valve
@@ -191,39 +216,116 @@ def equilibrium_state(p: CircuitParameters, q: np.ndarray, arr: ScenarioArrays, 
     y[V_ACC] = fluid_volume_at(p_s, p.accumulator, amb)
     y[X_R] = p.reservoir.initial_fill * p.reservoir.stroke
     y[EPS_PUMP] = eps0
+    precharge = p.accumulator.precharge_at_gas_temperature
+    gas_volume = p.accumulator.gas_volume
+    solve_q = q.copy()
+    if ki != 0.0:
+        solve_q[K_KP] = 0.0  # the equilibrium does not depend on K_P (docstring)
+    key = _equilibrium_key(solve_q, y, arr, x0, load0, precharge, gas_volume, amb)
+    hit = _EQUILIBRIA.get(key)
+    if hit is None:
+        found = _solve_equilibrium(solve_q, y, free, eqs, arr, precharge, gas_volume, amb)
+        _EQUILIBRIA[key] = found
+        while len(_EQUILIBRIA) > EQUILIBRIUM_CACHE_SIZE:
+            _EQUILIBRIA.popitem(last=False)
+    else:
+        _EQUILIBRIA.move_to_end(key)
+        found = hit
+    y_eq, p_ref, v_ref = found
+    q_try = q.copy()
+    q_try[K_ACC_P0] = p_ref
+    q_try[K_ACC_VGREF] = v_ref
+    if ki != 0.0 and _residual_max(y_eq, q_try, free, eqs, arr) > _EQUILIBRIUM_TOL:
+        y_eq, p_ref, v_ref = _solve_equilibrium(q.copy(), y, free, eqs, arr, precharge,
+                                                gas_volume, amb)
+    q[K_ACC_P0] = p_ref
+    q[K_ACC_VGREF] = v_ref
+    return y_eq.copy()
+
+
+#: Largest residual of an accepted equilibrium, in each state's scale per millisecond.
+_EQUILIBRIUM_TOL = 1e-6
+
+
+def _equilibrium_key(q: np.ndarray, y: np.ndarray, arr: ScenarioArrays, x0: float,
+                     load0: float, *extra: float) -> bytes:
+    """A digest of everything :func:`_solve_equilibrium` reads."""
+    h = hashlib.blake2b(digest_size=20)
+    for a in (q, y, arr.rt, arr.rx, arr.lt, arr.lf,
+              np.array([float(arr.kind), x0, load0, *extra])):
+        h.update(np.ascontiguousarray(a, dtype=float).tobytes())
+        h.update(b"|")
+    return h.digest()
+
+
+def _residual_function(q: np.ndarray, y: np.ndarray, free: list[int], eqs: list[int],
+                       arr: ScenarioArrays
+                       ) -> tuple[Callable[[np.ndarray], np.ndarray],
+                                  Callable[[np.ndarray], np.ndarray]]:
+    """The equilibrium's residual in the free states scaled by ``STATE_SCALES`` — the
+    balances ``eqs`` in each state's scale per millisecond — and its Jacobian, from the
+    component laws' partial derivatives (:func:`hydsize.simulation.solver.evaluate_with_jacobian`,
+    the solver's)."""
     scales = np.array(STATE_SCALES)
     d = np.zeros(N_STATES)
-    s = np.zeros(N_SIGNALS)
+    s = np.zeros(N_WORK)  # the work slots too: the analytic Jacobian reads them
+    jm = np.zeros((N_STATES, N_STATES))
     fi = np.array(free)
     ei = np.array(eqs)
-    # residuals in units of each state's scale per millisecond
     rscale = scales[ei] * 1e3
-
     evaluate = compiled(model.evaluate)
+    with_jacobian = compiled(evaluate_with_jacobian)
 
-    def resid(z: np.ndarray) -> np.ndarray:
+    def state(z: np.ndarray) -> np.ndarray:
         yy = y.copy()
         yy[fi] = z * scales[fi]
-        evaluate(0.0, 0.0, yy, q, arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, d, s)
+        return yy
+
+    def resid(z: np.ndarray) -> np.ndarray:
+        evaluate(0.0, 0.0, state(z), q, arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, d, s)
         return d[ei] / rscale
 
-    sol = solve_root(resid, y[fi] / scales[fi])  # Newton; scipy's hybr if that fails
+    def jac(z: np.ndarray) -> np.ndarray:
+        with_jacobian(0.0, 0.0, state(z), q, arr.rt, arr.rx, arr.kind, arr.lt, arr.lf, d, s,
+                      jm)
+        return jm[np.ix_(ei, fi)] * scales[fi][None, :] / rscale[:, None]
+
+    return resid, jac
+
+
+def _residual_max(y_eq: np.ndarray, q: np.ndarray, free: list[int], eqs: list[int],
+                  arr: ScenarioArrays) -> float:
+    scales = np.array(STATE_SCALES)
+    fi = np.array(free)
+    r = np.abs(_residual_function(q, y_eq, free, eqs, arr)[0](y_eq[fi] / scales[fi]))
+    return float(r.max()) if np.all(np.isfinite(r)) else math.inf
+
+
+def _solve_equilibrium(q: np.ndarray, y: np.ndarray, free: list[int], eqs: list[int],
+                       arr: ScenarioArrays, precharge: float, gas_volume: float,
+                       amb: float) -> tuple[np.ndarray, float, float]:
+    """Newton from the guess ``y``; the state and the gas law's reference (p_ref, V_ref)."""
+    scales = np.array(STATE_SCALES)
+    fi = np.array(free)
+    ei = np.array(eqs)
+    resid, jac = _residual_function(q, y, free, eqs, arr)
+    # Newton with the analytic Jacobian; with forward differences, then scipy's hybr, if not
+    sol = solve_root(resid, y[fi] / scales[fi], jac)
     r = np.abs(resid(sol.x))
-    if not np.all(np.isfinite(r)) or r.max() > 1e-6:
+    if not np.all(np.isfinite(r)) or r.max() > _EQUILIBRIUM_TOL:
         k = int(np.nanargmax(r)) if np.any(np.isfinite(r)) else 0
         why = " ".join(str(sol.message).split())
         raise SimulationError(
             f"no pressurised equilibrium found ({why}); the balance of "
-            f"{STATE_NAMES[ei[k]]} is off by {r[k]:.3g} scale/ms. Start from rest instead: initial='startup' (hydsize simulate --initial startup)")
+            f"{STATE_NAMES[ei[k]]} is off by {r[k]:.3g} scale/ms. Start from rest instead: "
+            "`initial` startup")
+    y = y.copy()
     y[fi] = sol.x * scales[fi]
     # the gas charged slowly to p_S: on the isotherm, the reference of the run's adiabat
     # (at equilibrium q_acc = 0, so the rest of the solution does not depend on it)
-    p_ref, v_ref = reference_state(p.accumulator.precharge_at_gas_temperature,
-                                   p.accumulator.gas_volume, float(y[P_S]) + amb)
-    q[K_ACC_P0] = p_ref
-    q[K_ACC_VGREF] = v_ref
-    y[V_ACC] = p.accumulator.gas_volume - v_ref
-    return y
+    p_ref, v_ref = reference_state(precharge, gas_volume, float(y[P_S]) + amb)
+    y[V_ACC] = gas_volume - v_ref
+    return y, p_ref, v_ref
 
 
 def hold_deciding_duration(scenario: Scenario, limits: VerificationLimits) -> float | None:

@@ -70,6 +70,19 @@ def _solve(w: np.ndarray, piv: np.ndarray, b: np.ndarray, dense: bool) -> None:
         lu_solve_sparse(w, b)
 
 
+@kernel(entry="void(f8, f8, f8[::1], f8[::1], f8[::1], f8[::1], i8, f8[::1], f8[::1], "
+              "f8[::1], f8[::1], f8[:, ::1])")
+def evaluate_with_jacobian(t: float, t_seg: float, y: np.ndarray, q: np.ndarray,
+                           rt: np.ndarray, rx: np.ndarray, kind: int, lt: np.ndarray,
+                           lf: np.ndarray, dydt: np.ndarray, sig: np.ndarray,
+                           jac: np.ndarray) -> None:
+    """f(t, y) into ``dydt``, the work signals into ``sig`` (length ``states.N_WORK``) and
+    the analytic J = ∂f/∂y into ``jac``: one call from Python for Newton's method on the
+    equilibrium (:func:`hydsize.simulation.run.equilibrium_state`)."""
+    evaluate(t, t_seg, y, q, rt, rx, kind, lt, lf, dydt, sig)
+    jacobian_analytic(t, t_seg, y, q, rt, rx, kind, lt, lf, dydt, sig, jac)
+
+
 @kernel(entry="Tuple((i8, f8, f8, i8, i8))(f8, f8, f8[::1], f8, f8, f8, f8[::1], f8, i8, "
               "f8[::1], f8[::1], f8[::1], i8, f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], "
               "f8[:, ::1], i8[::1], i8)")
