@@ -125,7 +125,7 @@ NOT_ASSUMPTIONS = {
     ("reservoir", "damping_ratio"): "numerical damping of the oil-column mode (< 1 % on "
                                     "every verdict metric, tests/test_simulation_physics.py)",
     ("cylinder", "friction_blend_velocity"): "regularisation of the polynomial friction",
-    ("cylinder", "friction_model"): "a model option (0 viscous, 1 the thesis's polynomial)",
+    ("cylinder", "friction_model"): "a model option (viscous, or the thesis's polynomial)",
     ("reservoir_seals", "stribeck_velocity"): None,  # carries a range: checked below
     ("lines", "suction_line_roughness"): "Moody's drawn-tubing roughness (a datum)",
     ("load", "altitude"): "the requirements' environment",

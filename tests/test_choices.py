@@ -12,9 +12,9 @@ from pathlib import Path
 import pytest
 
 from hydsize.components._param import choice_index, choice_names
-from hydsize.io.design_file import _choice_string
 from hydsize.simulation.parameters import (
     SECTIONS,
+    choice_label,
     circuit_from_sections,
     circuit_to_sections,
     thesis_as_built_parameters,
@@ -40,13 +40,17 @@ NAMED = {
     ("servo_valve", "internal_leakage_law"): (
         "hydsize.components.servo_valve", "LEAKAGE_LAWS",
         {"laminar": "LEAKAGE_LAMINAR", "orifice": "LEAKAGE_ORIFICE"}),
+    ("cylinder", "friction_model"): ("hydsize.components.cylinder", "FRICTION_MODELS",
+                                     {"viscous": "FRICTION_VISCOUS",
+                                      "polynomial": "FRICTION_POLYNOMIAL"}),
     ("load", "retraction"): ("hydsize.simulation.parameters", "LOAD_RETRACTION_OPTIONS",
                              {"aided": "LOAD_RETRACTION_AIDED",
                               "opposed": "LOAD_RETRACTION_OPPOSED"}),
 }
 
-#: Numeric 0/1 switches that are not file choices but are compared like them.
-SWITCHES = {"friction_model"}
+#: Numeric 0/1 switches that are not file choices but are compared like them (none left:
+#: ``cylinder.friction_model`` became a named choice).
+SWITCHES: set[str] = set()
 
 #: Parameter-vector slots (simulation/states.py) that carry a choice's stored index.
 CHOICE_SLOTS = {"K_RV_AREA_LAW", "K_RV_SPRING_CHAMBER", "K_ACC_OIL_COMP", "K_PUMP_CONTROL",
@@ -105,7 +109,7 @@ def test_names_round_trip_through_the_design_file_reader_and_writer(key):
         sections[sec][fld] = name
         circuit = circuit_from_sections(sections)
         assert getattr(getattr(circuit, sec), fld) == value
-        assert _choice_string(sec, fld, value) == name
+        assert choice_label(sec, fld, value) == name
 
 
 def _is_choice(node: ast.AST, fields: set[str]) -> bool:

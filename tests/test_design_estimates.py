@@ -18,6 +18,7 @@ from hydsize.io.design_file import load_design
 from hydsize.io.requirements_file import parse_requirements
 from hydsize.search.build import build_design
 from hydsize.search.robustness import estimate_extremes
+from hydsize.simulation.parameters import ParameterKey
 
 runner = CliRunner()
 
@@ -47,13 +48,13 @@ def test_design_file_marks_every_estimate_with_its_rule_and_range(design: Path) 
     assert prov["servo_valve"]["natural_frequency"].startswith(
         "ESTIMATED (natural_frequency_from_step) for part moog-g772-19lpm")
     loaded = load_design(design)
-    assert set(loaded.estimated["relief_valve"]) == {
+    assert {k.field for k in loaded.estimated if k.section == "relief_valve"} == {
         "inlet_orifice_area", "poppet_mass", "chamber_volume", "seat_diameter", "cone_angle",
         "spring_stiffness"}
-    rng = loaded.estimated["relief_valve"]["spring_stiffness"]
+    rng = loaded.estimated[ParameterKey("relief_valve", "spring_stiffness")]
     # 22 N/mm × 100/315 (docs/catalogs.md), ×0.5…×2
     assert (rng.low, rng.high) == pytest.approx((22000 * 100 / 315 / 2, 22000 * 100 / 315 * 2))
-    assert "spring_stiffness" not in loaded.estimated.get("pump", {})  # the thesis pump's own
+    assert not [k for k in loaded.estimated if k.section == "pump"]  # the thesis pump's own
 
 
 def _edited(design: Path, tmp: Path, sec: str, key: str, value: str,
@@ -94,7 +95,7 @@ def test_a_data_sheet_value_with_its_source_is_accepted(design: Path, tmp_path: 
     ok = tmp_path / "datasheet.toml"
     ok.write_text(tomli_w.dumps(doc))
     loaded = load_design(ok)
-    assert "spring_stiffness" not in loaded.estimated["relief_valve"]
+    assert ParameterKey("relief_valve", "spring_stiffness") not in loaded.estimated
     assert "spring_stiffness" not in loaded.assumptions["relief_valve"]
     assert loaded.simulation["relief_valve"]["spring_stiffness"] == pytest.approx(1e5)
 
@@ -110,19 +111,19 @@ def test_estimate_extremes_run_each_bound_one_at_a_time() -> None:
     built = build_design(req, raw, "thesis", load_catalog())
     circuit = built.assembled.require_circuit()
     ranges = built.assembled.estimated_ranges()
-    n = sum(len(f) for f in ranges.values())
+    n = len(ranges)
     runs = estimate_extremes(circuit, ranges)
     assert len(runs) == 2 * n
     for corner in runs:
         (key, v), = corner.values.items()
-        sec, _, fld = key.partition(".")
-        rng = ranges[sec][fld]
+        changed = ParameterKey.parse(key)
+        rng = ranges[changed]
         assert v in (rng.low, rng.high)
-        assert getattr(getattr(corner.params, sec), fld) == v
+        assert corner.params.value(changed) == v
         # every other value stays the design's
-        other = [(s, f) for s, fs in ranges.items() for f in fs if (s, f) != (sec, fld)]
-        for s, f in other:
-            assert getattr(getattr(corner.params, s), f) == getattr(getattr(circuit, s), f)
+        for other in ranges:
+            if other != changed:
+                assert corner.params.value(other) == circuit.value(other)
 
 
 def test_catalog_show_lists_the_estimates() -> None:

@@ -387,10 +387,25 @@ def test_tolerance_models_bad_input() -> None:
     raw["tolerances"] = {"models": {"cylinder.friction_modle": [0, 1]}}
     with pytest.raises(InputError, match="unknown simulation parameter.*friction_model"):
         parse_requirements(raw, file="req.toml")
-    raw["tolerances"] = {"models": {"cylinder.friction_model": [0, 7]}}
+    for bad in ([0, 7], ["viscous", "coulomb"], "viscous", []):  # a choice: its names
+        raw["tolerances"] = {"models": {"cylinder.friction_model": bad}}
+        with pytest.raises(InputError, match="tolerances.models.cylinder.friction_model.*"
+                                             'must be a list of option names.*"polynomial"'):
+            parse_requirements(raw, file="req.toml")
+    raw["tolerances"] = {"models": {"cylinder.friction_blend_velocity": [-1.0]}}
     req = parse_requirements(raw, file="req.toml")  # the value is checked by the simulator
     with pytest.raises(InputError, match="tolerances.models"):
         corners(thesis_as_built_parameters(), req.tolerances)
+
+
+def test_tolerance_models_take_a_choice_by_name() -> None:
+    """A choice parameter's alternatives by name (the stored index, as earlier files
+    wrote, reads the same)."""
+    by_name, _ = thesis_requirements(
+        tolerances={"models": {"cylinder.friction_model": ["viscous", "polynomial"]}})
+    by_index, _ = thesis_requirements(tolerances={"models": {"cylinder.friction_model": [0, 1]}})
+    assert by_name.tolerances.models == (("cylinder.friction_model", (0.0, 1.0)),)
+    assert by_index.tolerances == by_name.tolerances
 
 
 def test_tolerances_parse_and_default() -> None:

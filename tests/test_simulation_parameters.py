@@ -102,3 +102,28 @@ def test_round_trip_property(a, b, c):
     s["reservoir"]["damping_ratio"] *= c
     p = circuit_from_sections(s)
     assert circuit_to_sections(p) == s
+
+
+def test_a_parameter_key_is_checked_where_it_is_made() -> None:
+    """ParameterKey (issue 22 item 5): typed names between the layers; a wrong one fails
+    with the closest known name, a good one reads and changes the circuit."""
+    from hydsize.simulation.parameters import ParameterKey
+
+    with pytest.raises(InputError, match=r"simulation\.fluid\.bulk_modulu.*bulk_modulus"):
+        ParameterKey("fluid", "bulk_modulu")
+    with pytest.raises(InputError, match=r"simulation\.fluidd.*'fluid'"):
+        ParameterKey.parse("fluidd.bulk_modulus")
+    key = ParameterKey.parse("fluid.bulk_modulus")
+    assert key == ParameterKey("fluid", "bulk_modulus") and str(key) == "fluid.bulk_modulus"
+    assert key.file_key == "simulation.fluid.bulk_modulus" and key.unit == "Pa"
+    assert key.choices is None and key.label(1.2e9) == 1.2e9
+    friction = ParameterKey("cylinder", "friction_model")
+    assert friction.choices == ("viscous", "polynomial") and friction.label(1.0) == "polynomial"
+    assert sorted([friction, key]) == [ParameterKey("cylinder", "friction_model"), key]
+    p = thesis_as_built_parameters()
+    q = p.with_values({key: 1.2e9, friction: "polynomial"})
+    assert q == p.replace(fluid={"bulk_modulus": 1.2e9}, cylinder={"friction_model": 1.0})
+    assert q.value(key) == 1.2e9 and q.value(friction) == 1.0
+    assert p.with_values({}) is p
+    with pytest.raises(ParameterError):
+        p.with_values({key: -1.0})

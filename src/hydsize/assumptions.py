@@ -30,7 +30,12 @@ from typing import Any
 from hydsize.batch import OK, Run, RunResult, run_batch
 from hydsize.components._param import PlausibleRange
 from hydsize.simulation.metrics import CHECK_METRICS
-from hydsize.simulation.parameters import Assumption, CircuitParameters, assumed_parameters
+from hydsize.simulation.parameters import (
+    Assumption,
+    CircuitParameters,
+    ParameterKey,
+    assumed_parameters,
+)
 from hydsize.simulation.result import VerificationLimits
 from hydsize.simulation.run import DEFAULT_RTOL
 from hydsize.simulation.scenarios import Scenario
@@ -115,15 +120,10 @@ class LedgerResult:
         }
 
 
-def _run(run_id: int, circuit: CircuitParameters, values: Mapping[tuple[str, str], float],
+def _run(run_id: int, circuit: CircuitParameters, values: Mapping[ParameterKey, float],
          scenario: Scenario, options: Mapping[str, Any], tag: str) -> Run:
-    changes: dict[str, dict[str, float]] = {}
-    for (sec, fld), v in values.items():
-        changes.setdefault(sec, {})[fld] = v
-    params = circuit.replace(**changes) if changes else circuit
-    return Run(run_id, params, scenario,
-               values={f"simulation.{s}.{f}": v for (s, f), v in values.items()}, tag=tag,
-               **options)
+    return Run(run_id, circuit.with_values(values), scenario,
+               values={key.file_key: v for key, v in values.items()}, tag=tag, **options)
 
 
 def _badness(r: RunResult, verdict: str) -> float:
@@ -213,7 +213,7 @@ def _ledger(circuit: CircuitParameters, assumptions: tuple[Assumption, ...],
         for side, v in (("low", a.low), ("high", a.high)):
             if v != a.nominal:
                 sides.append((i, side, v))
-                runs.append(_run(next(ids), circuit, {(a.section, a.field): v}, scenario,
+                runs.append(_run(next(ids), circuit, {a.parameter: v}, scenario,
                                  options, f"{a.key} {side}"))
     results = pool.run(runs)
     nominal, corner_res = results[0], results[1:]
@@ -241,8 +241,7 @@ def _ledger(circuit: CircuitParameters, assumptions: tuple[Assumption, ...],
     for _ in range(steps):
         if not pending:
             break
-        batch = [_run(next(ids), circuit, {(p["a"].section, p["a"].field):
-                                           0.5 * (p["good"] + p["bad"])},
+        batch = [_run(next(ids), circuit, {p["a"].parameter: 0.5 * (p["good"] + p["bad"])},
                       scenario, options, "bisection") for p in pending]
         for p, r in zip(pending, pool.run(batch), strict=True):
             mid = 0.5 * (p["good"] + p["bad"])
@@ -258,10 +257,10 @@ def _ledger(circuit: CircuitParameters, assumptions: tuple[Assumption, ...],
 
     # --- the adverse combination of each verdict ---
     by_side = {(i, side): r for (i, side, _v), r in zip(sides, corner_res, strict=True)}
-    combos: dict[tuple[tuple[tuple[str, str], float], ...], list[str]] = {}
+    combos: dict[tuple[tuple[ParameterKey, float], ...], list[str]] = {}
     for name, nom in known.items():
         sign = 1.0 if nom else -1.0  # passing: towards failure; failing: towards passing
-        values: dict[tuple[str, str], float] = {}
+        values: dict[ParameterKey, float] = {}
         for i, a in enumerate(assumptions):
             base = sign * _badness(nominal, name)
             best_v, best = a.nominal, base
@@ -273,7 +272,7 @@ def _ledger(circuit: CircuitParameters, assumptions: tuple[Assumption, ...],
                 if score > best:
                     best_v, best = v, score
             if best_v != a.nominal:
-                values[(a.section, a.field)] = best_v
+                values[a.parameter] = best_v
         if len(values) >= 2:  # a single change is a corner already run
             combos.setdefault(tuple(sorted(values.items())), []).append(name)
     combo_runs = [_run(next(ids), circuit, dict(k), scenario, options,
@@ -282,7 +281,7 @@ def _ledger(circuit: CircuitParameters, assumptions: tuple[Assumption, ...],
     combinations = []
     flipped_alone = {f.verdict for f in flips}
     for (k, names), r in zip(combos.items(), pool.run(combo_runs), strict=True):
-        values_si = {f"simulation.{s}.{f}": v for (s, f), v in k}
+        values_si = {key.file_key: v for key, v in k}
         combinations.append((", ".join(names), values_si, r))
         for name in names:
             if name in flipped_alone:

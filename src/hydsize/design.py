@@ -28,6 +28,7 @@ from hydsize.simulation.parameters import (
     FLUID_METADATA,
     LOAD_RETRACTION_OPPOSED,
     CircuitParameters,
+    ParameterKey,
     circuit_from_sections,
     default_plausible,
     parameter_fields,
@@ -89,11 +90,12 @@ class Assembled:
     #: (:mod:`hydsize.catalog.estimate`); its range is in :attr:`ranges`
     estimated: dict[str, dict[str, str]] = field(default_factory=dict)
 
-    def estimated_ranges(self) -> dict[str, dict[str, PlausibleRange]]:
-        """section → field → plausible range of the estimated values only (the ones the
-        robustness runs of ``size --verify`` cover)."""
-        return {sec: {f: self.ranges[sec][f] for f in fields if f in self.ranges.get(sec, {})}
-                for sec, fields in self.estimated.items()}
+    def estimated_ranges(self) -> dict[ParameterKey, PlausibleRange]:
+        """The plausible range of each estimated value only (the ones the robustness runs
+        of ``size --verify`` cover), by parameter."""
+        return {ParameterKey(sec, f): self.ranges[sec][f]
+                for sec, fields in self.estimated.items()
+                for f in fields if f in self.ranges.get(sec, {})}
 
     def require_circuit(self) -> CircuitParameters:
         """The circuit; :class:`DesignError` naming every missing parameter if incomplete."""
@@ -147,7 +149,7 @@ def assemble_circuit(
     settings: Mapping[str, float],
     parts: Mapping[str, Part],
     catalog: Catalog | None = None,
-    overrides: Mapping[str, Mapping[str, float]] | None = None,
+    overrides: Mapping[ParameterKey, float] | None = None,
 ) -> Assembled:
     """Simulation parameters for the chosen parts (docs/model.md §3.9).
 
@@ -279,9 +281,8 @@ def assemble_circuit(
     if cyl is not None and "stroke" not in values.get("cylinder", {}):
         put("cylinder", "stroke", req.stroke, "requirements motion.stroke")
 
-    for sec, fields in (overrides or {}).items():
-        for fld, v in fields.items():
-            put(sec, fld, v, "design file (edited)")
+    for key, v in (overrides or {}).items():
+        put(key.section, key.field, v, "design file (edited)")
 
     missing: dict[str, str] = {}
     for sec, fld, _unit, _disp, default, _doc, source in parameter_fields():

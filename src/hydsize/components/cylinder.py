@@ -19,16 +19,17 @@ import math
 from dataclasses import dataclass
 
 from hydsize.components._kernel import kernel
-from hydsize.components._param import check_range, param
-from hydsize.errors import ParameterError
+from hydsize.components._param import check_choice, check_range, param
 
 #: Thesis Table 3.1 (Gonzalez 2012) friction polynomial, descending powers of v [m/s] → N.
 POLY_ADVANCE = (6.511e4, 1.298e3, 1.047e3, 1.498e3)
 #: Same table, retraction (v < 0).
 POLY_RETRACT = (-7.6699e4, -3.049e3, -1.542e3)
 
-FRICTION_VISCOUS = 0.0
-FRICTION_POLYNOMIAL = 1.0
+#: The friction models of ``cylinder.friction_model`` (stored as the index of the name).
+FRICTION_MODELS = ("viscous", "polynomial")
+FRICTION_VISCOUS = float(FRICTION_MODELS.index("viscous"))  #: f_v·v (3.6)
+FRICTION_POLYNOMIAL = float(FRICTION_MODELS.index("polynomial"))  #: thesis Table 3.1
 
 #: The cylinder types a requirement may name (``[cylinder] type``): double-rod is the thesis's.
 CYLINDER_TYPES = ("double-rod", "differential")
@@ -64,8 +65,9 @@ class CylinderParameters:
         1000.0, unit="N*s/m", display="N*s/m", doc="viscous friction coefficient f_v (3.6)",
         source="thesis sizing example B = 1000 N·s/m (docs/model.md §2, eq. 4.4)")
     friction_model: float = param(
-        FRICTION_VISCOUS, unit="1", display="1",
-        doc="0 = viscous f_v·v (3.6); 1 = thesis polynomial (Table 3.1) blended through v = 0",
+        "viscous", unit="1", display="1", choices=FRICTION_MODELS,
+        doc='"viscous" f_v·v (3.6), or "polynomial": the thesis\'s polynomial (Table 3.1) '
+            "blended through v = 0",
         source="hydsize choice: viscous, the model the sizing (4.4) assumes")
     friction_blend_velocity: float = param(
         1.0e-3, unit="m/s", display="mm/s",
@@ -84,10 +86,7 @@ class CylinderParameters:
         check_range(self, "moving_mass", low=0.0, high=1e6)
         check_range(self, "dead_volume", low=0.0, high=1.0)
         check_range(self, "viscous_friction", low=0.0, low_inclusive=True)
-        if self.friction_model not in (FRICTION_VISCOUS, FRICTION_POLYNOMIAL):
-            raise ParameterError(
-                f"CylinderParameters.friction_model = {self.friction_model!r} is not 0 "
-                "(viscous) or 1 (thesis polynomial)")
+        check_choice(self, "friction_model")
         check_range(self, "friction_blend_velocity", low=0.0, high=1.0)
         check_range(self, "area_ratio", low=1.0, low_inclusive=True, high=MAX_AREA_RATIO)
 
@@ -188,7 +187,7 @@ def polynomial_friction_force(velocity: float, blend_velocity: float) -> float:
 @kernel
 def friction_force(velocity: float, friction_model: float, viscous_coefficient: float,
                    blend_velocity: float) -> float:
-    """Return the friction force [N] of the selected ``friction_model`` (0 viscous, 1 polynomial).
+    """Return the friction force [N] of the selected ``friction_model`` (viscous or polynomial).
 
     Parameters
     ----------

@@ -42,8 +42,10 @@ from hydsize.requirements import ROLES, Requirements
 from hydsize.simulation.parameters import (
     DATASHEET_KEY,
     CircuitParameters,
+    ParameterKey,
     assumed_parameters,
     choice_field,
+    choice_label,
     circuit_from_sections,
     parameter_fields,
 )
@@ -79,12 +81,6 @@ def _display_string(value: float, unit: str, display: str) -> str | float:
     return f"{v:.12g} {display}"
 
 
-def _choice_string(sec: str, fld: str, value: float) -> str | float:
-    options = choice_field(sec, fld) or ()
-    i = int(value)
-    return options[i] if float(i) == value and 0 <= i < len(options) else float(value)
-
-
 def design_document(
     *,
     requirements_raw: Mapping[str, Any],
@@ -99,7 +95,7 @@ def design_document(
     simulation: dict[str, dict[str, Any]] = {}
     for sec, values in assembled.sections.items():
         simulation[sec] = {
-            f: _choice_string(sec, f, v) if choice_field(sec, f) else
+            f: choice_label(sec, f, v) if choice_field(sec, f) else
             _display_string(v, *fields[(sec, f)]) for f, v in values.items()
         }
     failures = [f"{role}.{c.name}" for role, c in selection.failures()]
@@ -153,9 +149,9 @@ class LoadedDesign:
     header: dict[str, Any]
     #: the ``[verification]`` table as written by ``size --verify`` (empty when absent)
     verification: dict[str, Any] = field(default_factory=dict)
-    #: section → field → plausible range of every ``[simulation]`` value the provenance
-    #: marks ESTIMATED (recomputed from the part's data by the same rule)
-    estimated: dict[str, dict[str, PlausibleRange]] = field(default_factory=dict)
+    #: the plausible range of every ``[simulation]`` value the provenance marks ESTIMATED
+    #: (recomputed from the part's data by the same rule), by parameter
+    estimated: dict[ParameterKey, PlausibleRange] = field(default_factory=dict)
     #: ``[assumptions]``: section → field → plausible range (SI) of every assumed parameter
     assumptions: dict[str, dict[str, PlausibleRange]] = field(default_factory=dict)
 
@@ -259,7 +255,7 @@ def _shown(value: float, unit: str, display: str) -> str:
 
 def estimated_ranges(provenance: Any, parts: Mapping[str, Part],
                      simulation: Mapping[str, Mapping[str, Any]],
-                     file: str) -> dict[str, dict[str, PlausibleRange]]:
+                     file: str) -> dict[ParameterKey, PlausibleRange]:
     """The plausible ranges of the ``[simulation]`` values whose ``[provenance]`` says
     ESTIMATED, recomputed from the part by the same rule (:mod:`hydsize.catalog.estimate`).
 
@@ -272,7 +268,7 @@ def estimated_ranges(provenance: Any, parts: Mapping[str, Part],
     DesignError
         Naming ``simulation.<section>.<field>``, the value and the range.
     """
-    out: dict[str, dict[str, PlausibleRange]] = {}
+    out: dict[ParameterKey, PlausibleRange] = {}
     if not isinstance(provenance, Mapping):
         return out
     display = {(sec, f): (u, d) for sec, f, u, d, *_ in parameter_fields()}
@@ -300,7 +296,7 @@ def estimated_ranges(provenance: Any, parts: Mapping[str, Part],
                     hint=f"If the value is a data-sheet value, write its source into "
                          f"[provenance.{sec}] {fld} (it is then no longer an estimate); "
                          "otherwise keep it within the range")
-            out.setdefault(sec, {})[fld] = rng
+            out[ParameterKey(sec, fld)] = rng
     return out
 
 

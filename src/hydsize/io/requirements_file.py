@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from hydsize import textfile
+from hydsize.components._param import choice_index
 from hydsize.components.cylinder import CYLINDER_TYPES
 from hydsize.components.pump import CONTROL_OPTIONS
 from hydsize.errors import InputError, ParameterError
@@ -191,13 +192,15 @@ TOLERANCE_KEYS: dict[str, tuple[str, str, str, str, str]] = {
 
 
 def _parse_models(raw: Any, file: str) -> tuple[tuple[str, tuple[float, ...]], ...]:
-    """``[tolerances.models]``: "section.field" = [values] of simulation parameters."""
-    from hydsize.simulation.parameters import parameter_fields
+    """``[tolerances.models]``: "section.field" = [values] of simulation parameters: SI
+    numbers, or a choice parameter's option names (stored as their index)."""
+    from hydsize.simulation.parameters import choice_field, parameter_fields
 
     known = {f"{sec}.{fld}": unit for sec, fld, unit, *_ in parameter_fields()}
     if not isinstance(raw, Mapping):
         raise InputError("must be a table", file=file, key="tolerances.models", value=raw,
-                         expected='[tolerances.models] "cylinder.friction_model" = [0, 1]')
+                         expected='[tolerances.models] "cylinder.friction_model" = '
+                                  '["viscous", "polynomial"]')
     out = []
     for name, values in raw.items():
         key = f"tolerances.models.{name}"
@@ -206,6 +209,19 @@ def _parse_models(raw: Any, file: str) -> tuple[tuple[str, tuple[float, ...]], .
                              expected='"section.field" of docs/simulation.md, e.g. '
                                       '"cylinder.friction_model"',
                              hint=_suggest(name, list(known)))
+        sec, _, fld = name.partition(".")
+        options = choice_field(sec, fld)
+        if options is not None:  # names; the stored index, as earlier files wrote, is read too
+            names = ", ".join(f'"{o}"' for o in options)
+            try:
+                if not isinstance(values, list) or not values:
+                    raise ParameterError("not a list")
+                picked = tuple(choice_index(options, v, key) for v in values)
+            except ParameterError:
+                raise InputError("must be a list of option names", file=file, key=key,
+                                 value=values, expected=f"some of {names}") from None
+            out.append((name, picked))
+            continue
         if not isinstance(values, list) or not values or not all(
                 isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
                 for v in values):

@@ -22,7 +22,6 @@ from typing import Any
 
 from hydsize import __version__
 from hydsize.batch import Run, RunResult, run_batch
-from hydsize.catalog.estimate import SIM_UNITS
 from hydsize.catalog.loader import Catalog
 from hydsize.design import assemble_circuit, verification_limits
 from hydsize.errors import DesignError
@@ -30,6 +29,7 @@ from hydsize.io.design_file import LoadedDesign, design_document
 from hydsize.requirements import Requirements
 from hydsize.search.robustness import WORST, corners, estimate_extremes, summarise
 from hydsize.search.verify import REPORTED_METRICS, DesignOutcome, SearchResult, step_scenario
+from hydsize.simulation.parameters import ParameterKey
 from hydsize.simulation.run import DEFAULT_RTOL
 from hydsize.simulation.scenarios import Scenario
 from hydsize.simulation.solver import METHOD
@@ -86,16 +86,16 @@ def verification_table(o: DesignOutcome, result: SearchResult, req: Requirements
                            "valve_leakage": list(tol.valve_leakage_factor),
                            "load": list(tol.load_factor),
                            "viscous_friction": list(tol.viscous_friction_factor),
-                           "models": {m: list(v) for m, v in tol.models}},
+                           "models": {m: [ParameterKey.parse(m).label(x) for x in v]
+                                      for m, v in tol.models}},
             "worst": {k: _si(v, REPORTED_METRICS[k]) for k, v in rob.worst.items()
                       if v is not None and math.isfinite(v)},
         }
         estimated = o.candidate.assembled.estimated_ranges()
         if estimated:  # each estimate at both ends of its range, one at a time
             table["robustness"]["estimates"] = {
-                f"{sec}.{f}": [_si(r.low, SIM_UNITS[(sec, f)][0]),
-                               _si(r.high, SIM_UNITS[(sec, f)][0])]
-                for sec, fields in sorted(estimated.items()) for f, r in sorted(fields.items())}
+                str(key): [_si(estimated[key].low, key.unit), _si(estimated[key].high, key.unit)]
+                for key in sorted(estimated)}
     return table
 
 
@@ -104,9 +104,9 @@ def best_design_document(o: DesignOutcome, result: SearchResult, req: Requiremen
                          scenario_sources: Mapping[str, str]) -> dict[str, Any]:
     """The design file of outcome ``o``: the normal format plus ``[verification]``."""
     c = o.candidate
-    overrides: dict[str, dict[str, float]] = {}
+    overrides: dict[ParameterKey, float] = {}
     if req.proportional_gain is None and o.proportional_gain is not None:
-        overrides["controller"] = {"proportional_gain": o.proportional_gain}
+        overrides[ParameterKey("controller", "proportional_gain")] = o.proportional_gain
     assembled = assemble_circuit(req, c.selection.sizing, c.selection.settings, c.parts,
                                  catalog, overrides)
     if overrides:

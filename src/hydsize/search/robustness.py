@@ -29,7 +29,7 @@ from typing import Any
 from hydsize.components._param import PlausibleRange
 from hydsize.errors import InputError, ParameterError
 from hydsize.requirements import Tolerances
-from hydsize.simulation.parameters import CircuitParameters
+from hydsize.simulation.parameters import CircuitParameters, ParameterKey
 
 #: Metrics whose worst case is reported, and which way is worse.
 WORST: dict[str, str] = {
@@ -39,6 +39,12 @@ WORST: dict[str, str] = {
     "system_pressure_max": "max",
     "chamber_pressure_max": "max",
 }
+
+#: The parameters a tolerance corner changes.
+_BULK_MODULUS = ParameterKey("fluid", "bulk_modulus")
+_VALVE_LEAKAGE = ParameterKey("servo_valve", "internal_leakage_coefficient")
+_VISCOUS_FRICTION = ParameterKey("cylinder", "viscous_friction")
+_RETRACTION_FORCE = ParameterKey("load", "retraction_force")
 
 
 @dataclass(frozen=True)
@@ -61,24 +67,22 @@ def corners(params: CircuitParameters, tol: Tolerances) -> list[Corner]:
     """
     sv = params.servo_valve
     names = [m for m, _ in tol.models]
+    models = [ParameterKey.parse(m) for m in names]
     alternatives = list(itertools.product(*(vals for _, vals in tol.models)))
     out = []
     for beta, leak, load, fric, alt in itertools.product(
             tol.bulk_modulus, tol.valve_leakage_factor, tol.load_factor,
             tol.viscous_friction_factor, alternatives):
-        changes: dict[str, dict[str, float]] = {
-            "fluid": {"bulk_modulus": beta},
-            "servo_valve": {"internal_leakage_coefficient":
-                            sv.internal_leakage_coefficient * leak},
-            "cylinder": {"viscous_friction": params.cylinder.viscous_friction * fric},
+        changes: dict[ParameterKey, float] = {
+            _BULK_MODULUS: beta,
+            _VALVE_LEAKAGE: sv.internal_leakage_coefficient * leak,
+            _VISCOUS_FRICTION: params.cylinder.viscous_friction * fric,
         }
         if params.load.retraction_force > 0.0:  # a load opposing retraction scales alike
-            changes["load"] = {"retraction_force": params.load.retraction_force * load}
-        for name, v in zip(names, alt, strict=True):
-            sec, _, fld = name.partition(".")
-            changes.setdefault(sec, {})[fld] = v
+            changes[_RETRACTION_FORCE] = params.load.retraction_force * load
+        changes.update(zip(models, alt, strict=True))
         try:
-            p = params.replace(**changes)
+            p = params.with_values(changes)
         except ParameterError as exc:
             raise InputError(f"a model alternative the simulator does not accept ({exc})",
                              key="tolerances.models",
@@ -91,7 +95,7 @@ def corners(params: CircuitParameters, tol: Tolerances) -> list[Corner]:
 
 
 def estimate_extremes(params: CircuitParameters,
-                      ranges: Mapping[str, Mapping[str, PlausibleRange]]) -> list[Corner]:
+                      ranges: Mapping[ParameterKey, PlausibleRange]) -> list[Corner]:
     """Each estimated parameter at each end of its plausible range, one at a time.
 
     Parameters
@@ -99,22 +103,22 @@ def estimate_extremes(params: CircuitParameters,
     params : CircuitParameters
         The design's parameters (the estimates at their nominal values).
     ranges : mapping
-        section → field → :class:`PlausibleRange` of the estimated parameters
+        :class:`ParameterKey` → :class:`PlausibleRange` of the estimated parameters
         (:meth:`hydsize.design.Assembled.estimated_ranges`).
 
     Returns
     -------
     list of Corner
-        Two per parameter (low, then high), sections and fields in sorted order; a range
-        of zero width gives one run.  ``Corner.values`` is ``{"section.field": value}``.
+        Two per parameter (low, then high), in the keys' sorted order (section, then
+        field); a range of zero width gives one run.  ``Corner.values`` is
+        ``{"section.field": value}``.
     """
     out = []
-    for sec in sorted(ranges):
-        for fld in sorted(ranges[sec]):
-            rng = ranges[sec][fld]
-            for v in sorted({rng.low, rng.high}):
-                out.append(Corner({f"{sec}.{fld}": v}, params.replace(**{sec: {fld: v}}),
-                                  params.load.external_force))
+    for key in sorted(ranges):
+        rng = ranges[key]
+        for v in sorted({rng.low, rng.high}):
+            out.append(Corner({str(key): v}, params.with_values({key: v}),
+                              params.load.external_force))
     return out
 
 

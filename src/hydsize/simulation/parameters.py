@@ -206,6 +206,64 @@ SECTIONS: dict[str, type] = {
 }
 
 
+@dataclass(frozen=True, order=True)
+class ParameterKey:
+    """One simulator parameter, ``section.field`` of docs/simulation.md's table.
+
+    The typed name every layer passes for a parameter to change (the sweep's varied
+    parameters, the robustness corners, the assumption ledger's runs, the overrides of a
+    design's assembly): made only for a known section and field, so a wrong name fails
+    where it is made, with the closest known name.  ``str(key)`` is ``"section.field"``.
+
+    Raises
+    ------
+    InputError
+        An unknown section or field, naming ``simulation.<section>.<field>``.
+    """
+
+    section: str
+    field: str
+
+    def __post_init__(self) -> None:
+        cls = SECTIONS.get(self.section)
+        if cls is None:
+            raise InputError("unknown simulation section", key=f"simulation.{self.section}",
+                             hint=_suggest(self.section, list(SECTIONS)))
+        names = [f.name for f in dataclasses.fields(cls)]
+        if self.field not in names:
+            raise InputError("unknown parameter", key=f"simulation.{self}",
+                             hint=_suggest(self.field, names))
+
+    @classmethod
+    def parse(cls, name: str) -> ParameterKey:
+        """The key of ``"section.field"``."""
+        sec, _, fld = name.partition(".")
+        return cls(sec, fld)
+
+    def __str__(self) -> str:
+        return f"{self.section}.{self.field}"
+
+    @property
+    def file_key(self) -> str:
+        """``simulation.<section>.<field>``, the design file's key."""
+        return f"simulation.{self}"
+
+    @property
+    def unit(self) -> str:
+        """The SI unit of the stored float (``"1"`` for a choice's index)."""
+        f = next(f for f in dataclasses.fields(SECTIONS[self.section]) if f.name == self.field)
+        return str(_field_meta(self.section, f).get("unit", "1"))
+
+    @property
+    def choices(self) -> tuple[str, ...] | None:
+        """The option names of a choice parameter, else None."""
+        return choice_field(self.section, self.field)
+
+    def label(self, value: float) -> str | float:
+        """``value`` as files and reports show it (:func:`choice_label`)."""
+        return choice_label(self.section, self.field, value)
+
+
 @dataclass(frozen=True)
 class CircuitParameters:
     """The whole circuit of docs/model.md §1, SI floats, pressures gauge."""
@@ -250,6 +308,24 @@ class CircuitParameters:
         if not (0.0 < aa < 1.0):  # pragma: no cover - guarded by ReservoirParameters
             raise ParameterError(f"reservoir area ratio {aa:g} must be in (0, 1)")
 
+    def value(self, key: ParameterKey) -> float:
+        """The stored SI float of parameter ``key`` (a choice's index)."""
+        return float(getattr(getattr(self, key.section), key.field))
+
+    def with_values(self, values: Mapping[ParameterKey, float]) -> CircuitParameters:
+        """A copy with the parameters of ``values`` changed (SI floats; a choice by its name
+        or stored index): ``p.with_values({ParameterKey("fluid", "bulk_modulus"): 1.2e9})``.
+
+        Raises
+        ------
+        ParameterError
+            A value out of its parameter's range (the section's dataclass checks it).
+        """
+        sections: dict[str, dict[str, float]] = {}
+        for key, v in values.items():
+            sections.setdefault(key.section, {})[key.field] = v
+        return self.replace(**sections) if sections else self
+
     def replace(self, **sections: Mapping[str, float]) -> CircuitParameters:
         """A copy with some fields changed: ``p.replace(reservoir={"damping_ratio": 0.3})``."""
         kw: dict[str, Any] = {}
@@ -284,6 +360,14 @@ def choice_field(section: str, name: str) -> tuple[str, ...] | None:
         if f.name == name:
             return choice_names(f)
     return None
+
+
+def choice_label(section: str, name: str, value: float) -> str | float:
+    """A stored value as files and reports show it: a choice parameter's name for its index
+    (``cylinder.friction_model`` 1.0 → ``"polynomial"``), any other value as the float."""
+    options = choice_field(section, name) or ()
+    i = int(value)
+    return options[i] if float(i) == value and 0 <= i < len(options) else float(value)
 
 
 def default_plausible(section: str, name: str) -> PlausibleRange | None:
@@ -327,9 +411,14 @@ class Assumption:
     unit: str
 
     @property
+    def parameter(self) -> ParameterKey:
+        """The simulator parameter assumed."""
+        return ParameterKey(self.section, self.field)
+
+    @property
     def key(self) -> str:
         """``simulation.<section>.<field>``, the design file's key."""
-        return f"simulation.{self.section}.{self.field}"
+        return self.parameter.file_key
 
     def to_json(self) -> dict[str, Any]:
         return {"parameter": self.key, "nominal": self.nominal, "range": [self.low, self.high],

@@ -79,12 +79,11 @@ class SweepPlan:
     def run(self, run_id: int) -> Run | RunResult:
         """The run with this id, or its bad-input row when a value is out of its range."""
         values = self.values(run_id)
-        changes: dict[str, dict[str, float]] = {}
-        for v, x in zip(self.spec.vary, self.table[run_id], strict=True):
-            changes.setdefault(v.section, {})[v.name] = float(x)
+        changes = {v.parameter: float(x)
+                   for v, x in zip(self.spec.vary, self.table[run_id], strict=True)}
         stub = Run(run_id, self.base, self.scenario, values=values)
         try:
-            params = self.base.replace(**changes)
+            params = self.base.with_values(changes)
         except (HydsizeError, ValueError) as exc:
             return failed_result(stub, BAD_INPUT, str(exc))
         s = self.spec
@@ -117,11 +116,10 @@ def plan_sweep(spec: SweepSpec, base: CircuitParameters, scenario: Scenario,
     if spec.duration is None:
         DURATION.check(scenario.duration, file=spec.file, key="sweep.scenario",
                        shown=f"{scenario.name}: {scenario.duration:g} s (set sweep.duration)")
-    sections = circuit_to_sections(base)
     resolved: list[Varied] = []
     for v in spec.vary:
         if v.kind == FACTOR:
-            v = v.resolve(sections[v.section][v.name])
+            v = v.resolve(base.value(v.parameter))
         resolved.append(v)
     spec = dataclasses.replace(spec, vary=tuple(resolved))
     n = _count(spec)

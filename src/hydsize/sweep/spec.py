@@ -34,7 +34,7 @@ from typing import Any
 
 from hydsize.errors import InputError, InputWarning
 from hydsize.ranges import DURATION, RTOL
-from hydsize.simulation.parameters import choice_field, parameter_fields
+from hydsize.simulation.parameters import ParameterKey, choice_field, parameter_fields
 from hydsize.units import parse_number, parse_quantity
 
 METHODS = ("grid", "monte-carlo", "lhs", "sobol")
@@ -80,6 +80,11 @@ class Varied:
     choices: tuple[str, ...] = ()
     #: Where the entry was written: the spec file, or ``vary`` (for messages).
     source: str = ""
+
+    @property
+    def parameter(self) -> ParameterKey:
+        """The simulator parameter varied."""
+        return ParameterKey(self.section, self.name)
 
     @property
     def where(self) -> str:
