@@ -63,7 +63,7 @@ def test_thesis_sizing_needs_no_motion_volume() -> None:
 def test_motion_deficit_sizes_the_gas_volume() -> None:
     """A pump giving half the flow peak: V_0 = ΔV_a / factor (p_S may sag 10 %)."""
     acc = sizing.accumulator_volume_required(
-        precharge_abs=60e5 + 101_325.0, working=75e5, relief_setting=70e5, ambient=101_325.0,
+        precharge_abs=60e5 + 101_325.0, working=75e5, relief_cracking_pressure=70e5, ambient=101_325.0,
         area=1.58e-3,
         max_step=0.05, omega_n=6.0, pump_flow=0.5 * 1.58e-3 * 0.05 * 6.0 / math.e,
         load_force=6880.0, area_ratio_=0.04)

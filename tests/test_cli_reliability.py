@@ -148,8 +148,8 @@ def test_option_look_alikes(value: str, code: int, words: str) -> None:
     lambda d: d["requirements"]["load"].update(force="7000 N"),
     lambda d: d["sizing"].update(kv_required="2e-7 m**3/(s*Pa**0.5)"),
     lambda d: d["requirements"]["selection"].update(pump="rexroth-a10vo-53-28"),
-    lambda d: d["settings"].update(relief_setting="8000000.0 Pa"),
-    lambda d: d["requirements"]["supply"].update(relief_setting="80 bar"),
+    lambda d: d["settings"].update(relief_cracking_pressure="8000000.0 Pa"),
+    lambda d: d["requirements"]["supply"].update(relief_cracking_pressure="80 bar"),
 ])
 @pytest.mark.parametrize("command", ["check", "simulate"])
 def test_edited_design_refused_by_every_reader(as_built: Path, tmp_path: Path, edit,

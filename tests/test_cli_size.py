@@ -24,7 +24,7 @@ def test_size_example_json_has_public_keys() -> None:
     assert out["passed"] is False
     keys = {"omega_n", "v_max", "p_load", "area_required", "flow_required", "pump_flow",
             "p_load_vmax", "dp_valve", "kv_required", "kv_min", "kv_max", "area_ratio",
-            "accumulator_precharge", "relief_setting", "omega_h"}
+            "accumulator_precharge", "relief_cracking_pressure", "omega_h"}
     assert keys <= set(out["sizing"])
     assert out["sizing"]["omega_n"] == {"value": 6.0, "unit": "rad/s"}  # (4.1), thesis 6 rad/s
     assert out["sizing"]["p_load"]["unit"] == "Pa"

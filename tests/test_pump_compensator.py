@@ -96,7 +96,7 @@ def test_requirements_teach_sizing_and_selection_the_compensator(tmp_path):
     r = runner.invoke(app, ["size", str(req), "-o", str(d)])
     assert r.exit_code in (0, 1), r.stderr
     doc = tomllib.loads(d.read_text())
-    assert doc["settings"]["relief_setting"] == "7700000 Pa"  # 1.1 × 70 bar
+    assert doc["settings"]["relief_cracking_pressure"] == "7700000 Pa"  # 1.1 × 70 bar
     assert doc["simulation"]["pump"]["control"] == "pressure-compensated"
     assert doc["simulation"]["pump"]["compensator_setting"] == "70 bar"
     assert doc["simulation"]["relief_valve"]["cracking_pressure"] == "77 bar"
@@ -106,11 +106,11 @@ def test_requirements_teach_sizing_and_selection_the_compensator(tmp_path):
     assert m["relief_flow_max"]["value"] < 1e-9
     assert 69.5e5 < m["system_pressure_max"]["value"] < 73.5e5  # holds 70 bar (+3 bar band)
     # a relief setting inside the margin, or an unknown control, is bad input (exit 2)
-    for bad in ('relief_setting = "72 bar"\n', 'pump_control = "variable"\n'):
+    for bad in ('relief_cracking_pressure = "72 bar"\n', 'pump_control = "variable"\n'):
         req.write_text(example_text("thesis-as-built").replace("[supply]\n",
                                                                "[supply]\n" + bad, 1)
                        .replace('[supply]\nrelief', '[supply]\npump_control = '
                                 '"pressure-compensated"\nrelief', 1))
         r = runner.invoke(app, ["size", str(req)])
         assert r.exit_code == 2, r.stdout
-        assert "supply" in r.stderr or "relief_setting" in r.stderr
+        assert "supply" in r.stderr or "relief_cracking_pressure" in r.stderr

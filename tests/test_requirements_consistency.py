@@ -34,7 +34,8 @@ CASES = [
     ({"reservoir": {"pressure": "80 bar"}}, "reservoir.pressure", "not below the supply"),
     ({"motion": {"max_step": "300 mm"}}, "motion.max_step", "does not fit in the stroke"),
     ({"motion": {"max_step": "251 mm"}}, "motion.max_step", "half the stroke"),
-    ({"supply": {"relief_setting": "60 bar"}}, "supply.relief_setting", "opens below the supply"),
+    ({"supply": {"relief_cracking_pressure": "60 bar"}}, "supply.relief_cracking_pressure",
+     "opens below the supply"),
     ({"accumulator": {"working_pressure": "80 bar"}}, "accumulator.working_pressure",
      "pre-charge"),  # 0.9 × 80 = 72 bar ≥ 70 bar
     ({"pump": {"min_inlet_pressure_abs": "5 bar"}}, "pump.min_inlet_pressure_abs",
@@ -68,15 +69,17 @@ def test_cli_size_exit_2_naming_the_rule(tmp_path: Path, edits: dict, key: str,
 
 def test_limits_themselves_are_consistent() -> None:
     """On the boundaries: x_st = stroke/2, relief = p_S, 3.81 bar absolute available."""
-    ok = thesis_with(motion={"max_step": "250 mm"}, supply={"relief_setting": "70 bar"},
+    ok = thesis_with(motion={"max_step": "250 mm"},
+                     supply={"relief_cracking_pressure": "70 bar"},
                      pump={"min_inlet_pressure_abs": "3.8 bar"},
                      accumulator={"working_pressure": "77.7 bar"})  # 0.9 × 77.7 = 69.93 bar
     assert requirement_inconsistencies(parse_requirements(ok)) == []
 
 
 def test_every_broken_rule_is_listed() -> None:
-    data = thesis_with(reservoir={"pressure": "75 bar"}, supply={"relief_setting": "60 bar"})
-    with pytest.raises(InputError, match=r"Also inconsistent: supply\.relief_setting"):
+    data = thesis_with(reservoir={"pressure": "75 bar"},
+                       supply={"relief_cracking_pressure": "60 bar"})
+    with pytest.raises(InputError, match=r"Also inconsistent: supply\.relief_cracking_pressure"):
         parse_requirements(data)
 
 

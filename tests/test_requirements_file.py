@@ -43,7 +43,7 @@ def test_thesis_example_reads_to_si() -> None:
 
 def test_optional_keys() -> None:
     data = thesis_data()
-    data["supply"]["relief_setting"] = "75 bar"
+    data["supply"]["relief_cracking_pressure"] = "75 bar"
     data["pump"] = {"min_inlet_pressure_abs": "0.8 bar"}
     data["fluid"] = {"bulk_modulus": "1.2 GPa", "density": "870 kg/m^3"}
     data["criteria"] = {"valve_frequency_ratio": 4, "kv_band_factor": 2}

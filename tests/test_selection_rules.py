@@ -95,9 +95,9 @@ def test_inlet_pressure_depends_on_altitude() -> None:
     assert inlet(high).value == pytest.approx(22632.0 + 0.5e5, rel=1e-4)  # ISA table value
 
 
-def test_relief_setting_above_supply_adds_a_reservoir_check() -> None:
+def test_relief_cracking_pressure_above_supply_adds_a_reservoir_check() -> None:
     parts = {role: CATALOG.get(pid) for role, pid in AS_BUILT.items()}
-    sel = evaluate_parts(thesis_requirements(relief_setting=75e5), parts)
+    sel = evaluate_parts(thesis_requirements(given_relief_cracking_pressure=75e5), parts)
     res = sel.roles["reservoir"].evaluation
     c = res.check("reservoir_rating_relief")
     assert c is not None and c.passed is False
@@ -174,8 +174,8 @@ def test_every_criterion_has_a_report_direction() -> None:
     from hydsize.catalog.select import CHECK_OPS
 
     parts = {role: CATALOG.get(pid) for role, pid in AS_BUILT.items()}
-    sels = [select_design(thesis_requirements(relief_setting=75e5), CATALOG),
-            evaluate_parts(thesis_requirements(relief_setting=75e5), parts,
+    sels = [select_design(thesis_requirements(given_relief_cracking_pressure=75e5), CATALOG),
+            evaluate_parts(thesis_requirements(given_relief_cracking_pressure=75e5), parts,
                            settings={"pump_displacement": 9.5e-6})]
     names = {c.name for s in sels for rs in s.roles.values() for e in rs.candidates
              for c in e.checks}
@@ -237,7 +237,7 @@ def test_servo_valve_pressure_rating_against_the_system_pressure() -> None:
     sel = select_design(thesis_requirements(), CATALOG)
     sv = sel.roles["servo_valve"]
     assert sv.evaluation.check("valve_pressure").passed is True  # 210 bar ≥ 70 bar
-    sel = select_design(thesis_requirements(relief_setting=250e5), CATALOG)
+    sel = select_design(thesis_requirements(given_relief_cracking_pressure=250e5), CATALOG)
     sv = sel.roles["servo_valve"]
     g77x = [e for e in sv.candidates if e.part.series.startswith("G77")]
     assert g77x and all(e.check("valve_pressure").passed is False for e in g77x)

@@ -218,7 +218,8 @@ def assemble_circuit(
         put("pump", "displacement", disp,
             "selection setting: q·(1+margin)/n rounded up to 0.1 cm³ (thesis: 9.5 cm³)")
     put("relief_valve", "cracking_pressure", settings.get(
-        "relief_setting", req.relief_cracking_pressure), "relief setting (requirements)")
+        "relief_cracking_pressure", req.relief_cracking_pressure),
+        "requirements supply.relief_cracking_pressure (default: the supply pressure)")
     put("accumulator", "precharge_pressure_abs", s.accumulator_precharge + SEA_LEVEL_PRESSURE,
         "sizing: pre-charge fraction × working pressure, set gauge on the ground (ISA sea "
         "level 101 325 Pa added: absolute) at the charging temperature")

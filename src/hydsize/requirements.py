@@ -106,10 +106,12 @@ class Requirements:
         with the gas temperature (HYDAC FPU manual p.44 §4.1).
     altitude : float
         Altitude of operation, ISA [m]; sets the ambient pressure for absolute checks.
-    relief_setting : float | None
-        Relief valve cracking pressure, gauge [Pa].  None: equal to ``supply_pressure``
-        (with a fixed-displacement pump the relief valve is what holds p_S), or 10 % above
-        it with a pressure-compensated pump (the relief is then a safety valve).
+    given_relief_cracking_pressure : float | None
+        Relief valve cracking pressure as given (``[supply] relief_cracking_pressure``),
+        gauge [Pa].  None: equal to ``supply_pressure`` (with a fixed-displacement pump the
+        relief valve is what holds p_S), or 10 % above it with a pressure-compensated pump
+        (the relief is then a safety valve); :attr:`relief_cracking_pressure` is the value
+        used either way.
     fluid_name : str | None
         Named hydraulic fluid (``[environment] fluid``, :data:`hydsize.fluid.FLUIDS`) whose
         density, viscosity and bulk modulus at ``fluid_temperature`` the simulation uses;
@@ -182,7 +184,7 @@ class Requirements:
     accumulator_precharge_fraction: float
     accumulator_working_pressure: float
     altitude: float = 0.0
-    relief_setting: float | None = None
+    given_relief_cracking_pressure: float | None = None
     pump_min_inlet_pressure_abs: float | None = None
     cylinder_area: float | None = None
     pins: dict[str, str] = field(default_factory=dict)
@@ -243,10 +245,12 @@ class Requirements:
                 f"pump_control = {self.pump_control!r} is not one of "
                 + ", ".join(repr(c) for c in CONTROL_OPTIONS))
         if (self.pump_control == CONTROL_OPTIONS[int(CONTROL_COMPENSATED)]
-                and self.relief_setting is not None
-                and self.relief_setting < (1.0 + RELIEF_MARGIN) * self.supply_pressure):
+                and self.given_relief_cracking_pressure is not None
+                and self.given_relief_cracking_pressure
+                < (1.0 + RELIEF_MARGIN) * self.supply_pressure):
             raise ParameterError(
-                f"relief_setting = {self.relief_setting / 1e5:.4g} bar is too low for a "
+                f"relief_cracking_pressure = {self.given_relief_cracking_pressure / 1e5:.4g} "
+                "bar is too low for a "
                 f"pressure-compensated pump holding {self.supply_pressure / 1e5:.4g} bar: the "
                 f"relief is then a safety valve at least {RELIEF_MARGIN:.0%} above it, ≥ "
                 f"{(1.0 + RELIEF_MARGIN) * self.supply_pressure / 1e5:.4g} bar")
@@ -291,10 +295,11 @@ class Requirements:
 
     @property
     def relief_cracking_pressure(self) -> float:
-        """Relief setting, gauge [Pa]: ``relief_setting`` or, by default, ``supply_pressure``
-        (fixed pump) or ``supply_pressure`` × (1 + ``RELIEF_MARGIN``) (compensated pump)."""
-        if self.relief_setting is not None:
-            return self.relief_setting
+        """Relief valve cracking pressure, gauge [Pa]: the given one or, by default,
+        ``supply_pressure`` (fixed pump) or ``supply_pressure`` × (1 + ``RELIEF_MARGIN``)
+        (compensated pump)."""
+        if self.given_relief_cracking_pressure is not None:
+            return self.given_relief_cracking_pressure
         if self.pump_control == CONTROL_OPTIONS[int(CONTROL_COMPENSATED)]:
             return (1.0 + RELIEF_MARGIN) * self.supply_pressure
         return self.supply_pressure
@@ -344,11 +349,12 @@ def requirement_inconsistencies(req: Requirements) -> list[Inconsistency]:
             f"{req.reservoir_pressure / bar:g} bar",
             f"below supply.pressure = {req.supply_pressure / bar:g} bar (a bootstrap "
             "reservoir reduces the pressure)"))
-    if req.relief_setting is not None and req.relief_setting < req.supply_pressure:
+    given = req.given_relief_cracking_pressure
+    if given is not None and given < req.supply_pressure:
         out.append(Inconsistency(
-            "supply.relief_setting",
+            "supply.relief_cracking_pressure",
             "the relief valve opens below the supply pressure, which is then never reached",
-            f"{req.relief_setting / bar:g} bar",
+            f"{given / bar:g} bar",
             f"at least supply.pressure = {req.supply_pressure / bar:g} bar"))
     precharge = req.accumulator_precharge_fraction * req.accumulator_working_pressure
     if precharge >= req.supply_pressure:

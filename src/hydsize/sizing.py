@@ -890,7 +890,7 @@ class SizingResult:
     area_ratio: float  #: [-] (3.38)
     reservoir_pressure: float  #: [Pa] target static p_T
     accumulator_precharge: float  #: [Pa]
-    relief_setting: float  #: [Pa]
+    relief_cracking_pressure: float  #: [Pa], gauge
     omega_h: float  #: [rad/s] hydraulic natural frequency of the cylinder
     valve_frequency_min: float  #: [rad/s] valve natural frequency wanted: ratio × ω_n
     #: [m³] gas volume V_0 the accumulator needs: max of the motion and the hold parts
@@ -933,7 +933,7 @@ SIZING_UNITS: dict[str, str] = {
     "pump_displacement": "m**3", "p_load_vmax": "Pa", "dp_valve": "Pa",
     "kv_required": "m**3/(s*Pa**0.5)", "kv_min": "m**3/(s*Pa**0.5)",
     "kv_max": "m**3/(s*Pa**0.5)", "area_ratio": "1", "reservoir_pressure": "Pa",
-    "accumulator_precharge": "Pa", "relief_setting": "Pa", "omega_h": "rad/s",
+    "accumulator_precharge": "Pa", "relief_cracking_pressure": "Pa", "omega_h": "rad/s",
     "valve_frequency_min": "rad/s", "accumulator_volume_required": "m**3",
     "accumulator_volume_motion": "m**3", "accumulator_volume_hold": "m**3",
     "accumulator_hold_pressure": "Pa", "cylinder_area_ratio": "1", "rod_side_area": "m**2",
@@ -1151,7 +1151,8 @@ def size_system(
     acc = accumulator_volume_required(
         precharge_abs=accumulator_precharge_abs(req, p0),
         working=req.accumulator_working_pressure,
-        relief_setting=req.relief_cracking_pressure, ambient=ambient_pressure(req.altitude),
+        relief_cracking_pressure=req.relief_cracking_pressure,
+        ambient=ambient_pressure(req.altitude),
         area=area, max_step=req.max_step, omega_n=w, pump_flow=pump_q,
         load_force=req.load_force, area_ratio_=area_ratio(req.reservoir_pressure,
                                                           req.supply_pressure))
@@ -1174,7 +1175,7 @@ def size_system(
         accumulator_precharge=accumulator_precharge(
             req.accumulator_precharge_fraction, req.accumulator_working_pressure
         ),
-        relief_setting=req.relief_cracking_pressure,
+        relief_cracking_pressure=req.relief_cracking_pressure,
         omega_h=omega_h,
         valve_frequency_min=req.valve_frequency_ratio * w,
         accumulator_volume_required=acc.volume_required,
@@ -1255,7 +1256,8 @@ def with_accumulator_hold(s: SizingResult, req: Requirements, *, valve_leakage: 
     acc = accumulator_volume_required(
         precharge_abs=accumulator_precharge_abs(req, s.accumulator_precharge),
         working=req.accumulator_working_pressure,
-        relief_setting=s.relief_setting, ambient=ambient_pressure(req.altitude),
+        relief_cracking_pressure=s.relief_cracking_pressure,
+        ambient=ambient_pressure(req.altitude),
         area=s.cylinder_area, max_step=req.max_step, omega_n=s.omega_n,
         pump_flow=s.pump_flow if pump_flow is None else pump_flow, load_force=req.load_force,
         area_ratio_=s.area_ratio if area_ratio_ is None else area_ratio_,
@@ -1471,7 +1473,7 @@ class AccumulatorSizing:
 
 
 def accumulator_volume_required(
-    *, precharge_abs: float, working: float, relief_setting: float, ambient: float,
+    *, precharge_abs: float, working: float, relief_cracking_pressure: float, ambient: float,
     area: float, max_step: float, omega_n: float, pump_flow: float, load_force: float,
     area_ratio_: float, hold_time: float | None = None, valve_leakage: float = 0.0,
     pilot_leakage: float = 0.0, pump_leakage: float = 0.0, edge_coefficient: float = 0.0,
@@ -1494,7 +1496,7 @@ def accumulator_volume_required(
         Pre-charge p_0 at the gas temperature [Pa, absolute].
     working : float
         Working pressure p_1 [Pa, gauge].
-    relief_setting : float
+    relief_cracking_pressure : float
         Relief valve cracking pressure [Pa, gauge].
     ambient : float
         Operating ambient pressure [Pa, absolute].
@@ -1546,7 +1548,7 @@ def accumulator_volume_required(
     q_l = 0.0
     p_hold = 0.0
     if hold_time is not None:
-        high = min(working, relief_setting)
+        high = min(working, relief_cracking_pressure)
         q_l = hold_leakage_flow(high, area_ratio_, valve_leakage, pilot_leakage, pump_leakage,
                                 valve_laminar_leakage)
         p_hold = hold_pressure(load_force, area, area_ratio_, q_l, edge_coefficient)

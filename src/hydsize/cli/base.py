@@ -87,6 +87,31 @@ def option_names(*keys: str, **named: str) -> dict[str, str]:
     return {k: "--" + k.replace("_", "-") for k in keys} | named
 
 
+def show_input_warnings() -> None:
+    """Show the library's :class:`hydsize.errors.InputWarning` (an input it accepts but a
+    user should change: a key under its old name) as one ``warning: …`` line on stderr;
+    other warnings as Python shows them.  Installed by :func:`handle_errors` for every
+    command (once: a display already installed stays)."""
+    import warnings
+
+    from hydsize.errors import InputWarning
+
+    shown = warnings.showwarning
+    if getattr(shown, "_hydsize_input_warnings", False):
+        return
+
+    def show(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+             file: Any = None, line: str | None = None) -> None:
+        if issubclass(category, InputWarning):
+            err_console.print(f"[bold yellow]warning:[/] {escape(str(message))}",
+                              soft_wrap=True)
+        else:
+            shown(message, category, filename, lineno, file, line)
+
+    show._hydsize_input_warnings = True  # type: ignore[attr-defined]
+    warnings.showwarning = show
+
+
 def handle_errors(func: F | None = None, /, *, options: Mapping[str, str] | None = None
                   ) -> Any:
     """Exit 2 with one message for bad input; exit 3 with one line for an internal error.
@@ -102,6 +127,7 @@ def handle_errors(func: F | None = None, /, *, options: Mapping[str, str] | None
     def decorate(f: F) -> F:
         @wraps(f)
         def wrapper(*args: Any, **kwargs: Any) -> Any:
+            show_input_warnings()
             try:
                 return f(*args, **kwargs)
             except (typer.Exit, typer.Abort, typer.TyperException):

@@ -3,7 +3,8 @@
 Layout (TOML; every value with units is a string with units, pressures gauge)::
 
     [design]            schema_version, generator, requirements source, verdict, unmet roles
-    [requirements.*]    the requirements exactly as given (re-read on every use)
+    [requirements.*]    the requirements as given (re-read on every use; a key an earlier
+                        version named otherwise under its current name)
     [sizing]            the sizing results (docs/model.md §2); ``hydsize check`` recomputes them
     [settings]          what the selection set: pump displacement, relief setting, ...
     [parts.<role>]      each part with its catalogue data copied in, and its source
@@ -14,12 +15,16 @@ Layout (TOML; every value with units is a string with units, pressures gauge)::
                         ledger, ``hydsize simulate --assumptions``; docs/simulation.md)
     [verification]      optional: what ``hydsize size --verify`` simulated (docs/verify.md)
 
-A user may edit any value; ``hydsize simulate`` reads only this file.
+A user may edit any value; ``hydsize simulate`` reads only this file.  A file of schema
+version 1 (before the relief valve's cracking pressure had one name) is read as version 2
+with its ``relief_setting`` keys under their current name, ``relief_cracking_pressure``, and
+a warning (:func:`parse_design`).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,8 +41,8 @@ from hydsize.catalog.select import SETTINGS_UNITS, DesignSelection, evaluate_par
 from hydsize.components._param import PlausibleRange
 from hydsize.components.pump import CONTROL_OPTIONS
 from hydsize.design import Assembled, missing_parameters_error
-from hydsize.errors import DesignError, HydsizeError, InputError
-from hydsize.io.requirements_file import parse_requirements, read_toml
+from hydsize.errors import DesignError, HydsizeError, InputError, InputWarning
+from hydsize.io.requirements_file import current_tables, parse_requirements, read_toml
 from hydsize.requirements import ROLES, Requirements
 from hydsize.simulation.parameters import (
     DATASHEET_KEY,
@@ -52,7 +57,9 @@ from hydsize.simulation.parameters import (
 from hydsize.sizing import SIZING_MAY_BE_ZERO, SIZING_SIGNED, SIZING_UNITS
 from hydsize.units import parse_quantity, to_unit
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
+#: Keys of ``[sizing]`` and ``[settings]`` renamed since schema version 1: old → new.
+_RENAMED_SINCE_1 = {"relief_setting": "relief_cracking_pressure"}
 TOP_LEVEL = ("design", "requirements", "sizing", "settings", "parts", "simulation", "provenance",
              "assumptions", "verification")
 #: Keys of one ``[assumptions.<sec>]`` entry.
@@ -65,7 +72,7 @@ STORED_DIGITS = 7
 #: :data:`STORED_DIGITS` digits (at most 5e-7) and no more.
 SIZING_TOLERANCE = 1e-6
 #: ``[settings]`` that follow from the requirements alone (checked like ``[sizing]``).
-DERIVED_SETTINGS = ("relief_setting", "accumulator_precharge")
+DERIVED_SETTINGS = ("relief_cracking_pressure", "accumulator_precharge")
 
 
 def _si_string(value: float, unit: str) -> str:
@@ -116,7 +123,7 @@ def design_document(
                 f"{parts[role].id} is written so the design stays complete" for role in unmet
             ],
         },
-        "requirements": dict(requirements_raw),
+        "requirements": current_tables(requirements_raw, warn=False),
         "sizing": {k: _si_string(v, SIZING_UNITS[k]) for k, v in selection.sizing.as_dict().items()},
         "settings": {k: _si_string(v, SETTINGS_UNITS[k]) for k, v in selection.settings.items()},
         "parts": {role: parts[role].to_table() | {"role": role} for role in ROLES if role in parts},
@@ -193,9 +200,12 @@ def parse_design(doc: Mapping[str, Any], *, file: str) -> LoadedDesign:
             raise DesignError("unknown table", file=file, key=key,
                               expected="one of " + ", ".join(TOP_LEVEL))
     header = _table(doc, "design", file)
-    if header.get("schema_version") != SCHEMA_VERSION:
+    if header.get("schema_version") == 1:
+        doc = _from_schema_1(doc, file)
+    elif header.get("schema_version") != SCHEMA_VERSION:
         raise DesignError("unsupported schema_version", file=file, key="design.schema_version",
-                          value=header.get("schema_version"), expected=str(SCHEMA_VERSION))
+                          value=header.get("schema_version"),
+                          expected=f"{SCHEMA_VERSION} (or 1, which is read and converted)")
     req_raw = _table(doc, "requirements", file)
     req = parse_requirements(req_raw, file=f"{file} › requirements")
     sizing = _si_table(doc, "sizing", SIZING_UNITS, file)
@@ -409,7 +419,7 @@ DERIVED_SIMULATION: tuple[DerivedValue, ...] = (
     DerivedValue("pump", "compensator_setting", "requirements.supply.pressure",
                  ("requirements",)),
     DerivedValue("pump", "displacement", "settings.pump_displacement", ("selection setting",)),
-    DerivedValue("relief_valve", "cracking_pressure", "settings.relief_setting",
+    DerivedValue("relief_valve", "cracking_pressure", "settings.relief_cracking_pressure",
                  ("relief setting",)),
     DerivedValue("controller", "proportional_gain", "requirements.controller.proportional_gain",
                  ("requirements",)),
@@ -457,7 +467,7 @@ def _derived_value(d: DerivedValue, design: LoadedDesign) -> tuple[float | None,
                 "requirements.accumulator.charging_temperature (no fluid temperature named)")
     if d.source.startswith("settings."):
         key = d.source.removeprefix("settings.")
-        if key == "relief_setting" and DATASHEET_KEY[1] in design.simulation.get(
+        if key == "relief_cracking_pressure" and DATASHEET_KEY[1] in design.simulation.get(
                 DATASHEET_KEY[0], {}):
             return None, d.source  # the data-sheet fit sets the cracking pressure
         value = design.settings.get(key)
@@ -541,6 +551,24 @@ def _datasheet_points(value: Any, file: str, key: str) -> list[tuple[float, floa
                               expected=expected)
         out.append((parse_quantity(pt[0], "m**3/s", file=file, key=key, allow_zero=True),
                     parse_quantity(pt[1], "Pa", file=file, key=key)))
+    return out
+
+
+def _from_schema_1(doc: Mapping[str, Any], file: str) -> dict[str, Any]:
+    """A schema-1 design document as schema 2: the renamed keys of ``[sizing]``,
+    ``[settings]`` and ``[requirements]`` under their current names, with one warning."""
+    out = dict(doc)
+    for name in ("sizing", "settings"):
+        table = doc.get(name)
+        if isinstance(table, Mapping):
+            out[name] = {_RENAMED_SINCE_1.get(k, k): v for k, v in table.items()}
+    req = doc.get("requirements")
+    if isinstance(req, Mapping):
+        out["requirements"] = current_tables(req, file=f"{file} › requirements", warn=False)
+    warnings.warn(InputWarning(
+        f"{file}: a design file of schema_version 1 (an earlier hydsize), read with its "
+        "relief_setting keys as relief_cracking_pressure; hydsize size -o writes the current "
+        f"version {SCHEMA_VERSION}"), stacklevel=3)
     return out
 
 

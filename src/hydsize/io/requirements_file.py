@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,7 +20,7 @@ from hydsize import textfile
 from hydsize.components._param import choice_index
 from hydsize.components.cylinder import CYLINDER_TYPES
 from hydsize.components.pump import CONTROL_OPTIONS
-from hydsize.errors import InputError, ParameterError
+from hydsize.errors import InputError, InputWarning, ParameterError
 from hydsize.fluid import FLUIDS, Fluid, fluid_properties, kinematic_viscosity, known_fluid
 from hydsize.requirements import ROLES, Requirements, Tolerances, requirement_inconsistencies
 from hydsize.units import parse_quantity
@@ -72,7 +73,7 @@ REQUIREMENT_KEYS: tuple[Key, ...] = (
         "pump shaft speed n", '"1500 rpm"', low=0.1, high=2000.0),
     Key("supply", "flow_margin", "flow_margin", "1", True,
         "pump flow margin over the required flow (4.5)", '"35 %"', allow_zero=True, high=10.0),
-    Key("supply", "relief_setting", "relief_setting", "Pa", False,
+    Key("supply", "relief_cracking_pressure", "given_relief_cracking_pressure", "Pa", False,
         "relief valve cracking pressure, gauge", '"70 bar"',
         default="the supply pressure (a fixed-displacement pump's relief valve holds p_S)",
         low=1e5, high=1e8),
@@ -299,8 +300,48 @@ def read_toml(path: Path) -> dict[str, Any]:
     return textfile.read_toml(path)
 
 
+#: Keys an earlier hydsize read under another name: (section, old name) → new name.  A file
+#: with the old name is read as the new one, with an :class:`InputWarning` saying so; both
+#: at once are bad input (one value, two spellings).
+RENAMED_KEYS: dict[tuple[str, str], str] = {
+    ("supply", "relief_setting"): "relief_cracking_pressure",  # issue 22: one name per quantity
+}
+
+
+def current_tables(data: Mapping[str, Any], *, file: str = "<requirements>",
+                   warn: bool = True) -> dict[str, Any]:
+    """``data`` with every key of :data:`RENAMED_KEYS` under its current name (a copy).
+
+    Warns once per renamed key (:class:`hydsize.errors.InputWarning`) unless ``warn`` is
+    False.
+
+    Raises
+    ------
+    InputError
+        A table holding a key under both its old and its new name.
+    """
+    out = {sec: dict(t) if isinstance(t, Mapping) else t for sec, t in data.items()}
+    for (sec, old), new in RENAMED_KEYS.items():
+        table = out.get(sec)
+        if not isinstance(table, dict) or old not in table:
+            continue
+        if new in table:
+            raise InputError("the same value under its old and its new name", file=file,
+                             key=f"{sec}.{old}", value=table[old],
+                             expected=f"only {sec}.{new}, its current name")
+        table[new] = table.pop(old)
+        if warn:
+            warnings.warn(InputWarning(
+                f"{file}: {sec}.{old} is now called {sec}.{new}; read as {sec}.{new} = "
+                f"{table[new]!r} (rename it in the file)"), stacklevel=2)
+    return out
+
+
 def parse_requirements(data: Mapping[str, Any], *, file: str = "<requirements>") -> Requirements:
-    """Build :class:`Requirements` from parsed TOML ``data`` (see :data:`REQUIREMENT_KEYS`)."""
+    """Build :class:`Requirements` from parsed TOML ``data`` (see :data:`REQUIREMENT_KEYS`;
+    a key an earlier version named otherwise is read under its current name,
+    :func:`current_tables`)."""
+    data = current_tables(data, file=file)
     sections = sorted(set(_BY_SECTION) | {"selection", "tolerances"})
     values: dict[str, Any] = {}
     fluid: dict[str, float] = {}

@@ -57,7 +57,7 @@ SIZING_STEPS: tuple[tuple[str, str, str, str, tuple[str, ...]], ...] = (
      ("req:reservoir_pressure",)),
     ("accumulator_precharge", "p_0", "", "p_0 = fraction × working pressure",
      ("req:accumulator_precharge_fraction", "req:accumulator_working_pressure")),
-    ("relief_setting", "p_cr", "", "relief cracking pressure (default p_S)",
+    ("relief_cracking_pressure", "p_cr", "", "relief cracking pressure (default p_S)",
      ("req:relief_cracking_pressure",)),
     ("omega_h", "ω_h", "", "ω_h = √(4βA²/(V_t M)), V_t = A · stroke",
      ("req:bulk_modulus", "cylinder_area", "req:moving_mass")),

@@ -140,7 +140,7 @@ def _sizing_for(req: Requirements, cyl: Part | None, notes: list[str]) -> Sizing
 
 def _finish(ctx: SelectionContext, roles: dict[str, RoleSelection], notes: list[str]) -> DesignSelection:
     settings: dict[str, float] = {
-        "relief_setting": ctx.req.relief_cracking_pressure,
+        "relief_cracking_pressure": ctx.req.relief_cracking_pressure,
         "accumulator_precharge": ctx.sizing.accumulator_precharge,
         "system_pressure": ctx.system_pressure,
     }
@@ -160,7 +160,8 @@ def _finish(ctx: SelectionContext, roles: dict[str, RoleSelection], notes: list[
         roles["reservoir"].settings["reservoir_static_pressure"] = pt
     settings["pump_inlet_pressure_abs"] = ctx.ambient + pt
     if "relief_valve" in roles:
-        roles["relief_valve"].settings["relief_setting"] = ctx.req.relief_cracking_pressure
+        roles["relief_valve"].settings["relief_cracking_pressure"] = \
+            ctx.req.relief_cracking_pressure
     if "accumulator" in roles:
         roles["accumulator"].settings["accumulator_precharge"] = ctx.sizing.accumulator_precharge
     notes.append("K_v convention: sizing and catalogue use the total valve drop (4.7)–(4.9); the "

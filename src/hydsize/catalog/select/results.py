@@ -15,7 +15,7 @@ SETTINGS_UNITS = {
     "cylinder_stroke": "m",
     "pump_displacement": "m**3",
     "pump_flow": "m**3/s",
-    "relief_setting": "Pa",
+    "relief_cracking_pressure": "Pa",
     "accumulator_precharge": "Pa",
     "reservoir_static_pressure": "Pa",
     "pump_inlet_pressure_abs": "Pa",
