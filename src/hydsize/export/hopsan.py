@@ -235,7 +235,8 @@ PARAMETER_USE: dict[str, str] = {
     "pump.chamber_volume": "Pump_suction_chamber, Pump_delivery_chamber V",
     "pump.leakage_coefficient": "Pump C_lp",
     "pump.leakage_reference_viscosity": "Pump C_lp (× ν_ref/ν, laminar)",
-    "pump.startup_ramp_time": "--initial startup only (the model starts at the hold)",
+    "pump.startup_ramp_time": "used by a run from rest only; the model starts at the "
+                              "pressurised hold",
     "pump.control": "difference 'pump' when pressure-compensated",
     "pump.compensator_setting": "pressure-compensated pump only (no Hopsan equivalent)",
     "pump.compensator_band": "pressure-compensated pump only (no Hopsan equivalent)",
