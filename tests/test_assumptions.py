@@ -18,7 +18,13 @@ from hydsize.assumptions import COMBINATION, run_ledger
 from hydsize.components._param import PlausibleRange
 from hydsize.errors import InputError
 from hydsize.simulation import VerificationLimits, simulate, step_train, thesis_as_built_parameters
-from hydsize.simulation.parameters import SECTIONS, _field_meta, choice_field, default_ranges
+from hydsize.simulation.parameters import (
+    SECTIONS,
+    ParameterKey,
+    _field_meta,
+    choice_field,
+    default_ranges,
+)
 
 KEY = "simulation.reservoir_seals.friction_coefficient"
 
@@ -43,7 +49,8 @@ def test_seal_friction_spanning_the_rating_flips_the_reservoir_verdict(params, n
     range 0.05 … 0.3 (the seals' plausible range) reaches it; the ledger names the seal
     friction as what decides the reservoir verdict, and where."""
     limit = nominal_peak + 0.06e5
-    rng = {"reservoir_seals": {"friction_coefficient": PlausibleRange(0.05, 0.3, "test")}}
+    rng = {ParameterKey("reservoir_seals", "friction_coefficient"):
+           PlausibleRange(0.05, 0.3, "test")}
     led = _ledger(params, rng, limit)
     assert not led.robust
     flips = [f for f in led.flips if f.verdict == "reservoir_pressure_rating"]
@@ -76,8 +83,9 @@ def test_two_assumptions_that_flip_a_verdict_only_together(params, nominal_peak)
     (regression values: +0.034 bar, +0.011 bar, together +0.046 bar), so only the adverse
     combination flips it."""
     limit = nominal_peak + 0.040e5
-    rng = {"reservoir_seals": {"friction_coefficient": PlausibleRange(0.1, 0.15, "test"),
-                               "breakaway_ratio": PlausibleRange(1.0, 1.5, "test")}}
+    rng = {ParameterKey("reservoir_seals", "friction_coefficient"):
+           PlausibleRange(0.1, 0.15, "test"),
+           ParameterKey("reservoir_seals", "breakaway_ratio"): PlausibleRange(1.0, 1.5, "test")}
     led = _ledger(params, rng, limit, bisection_steps=0)
     flips = [f for f in led.flips if f.verdict == "reservoir_pressure_rating"]
     assert [f.parameter for f in flips] == [COMBINATION]
@@ -86,7 +94,7 @@ def test_two_assumptions_that_flip_a_verdict_only_together(params, nominal_peak)
 
 
 def test_a_range_that_moves_nothing_is_robust(params):
-    rng = {"reservoir": {"initial_fill": PlausibleRange(0.45, 0.55, "test")}}
+    rng = {ParameterKey("reservoir", "initial_fill"): PlausibleRange(0.45, 0.55, "test")}
     led = _ledger(params, rng, 10e5)
     assert led.robust and led.to_json()["flips"] == []
     assert led.runs == 3  # nominal and both ends; no combination of a single assumption
@@ -99,23 +107,28 @@ def test_no_assumption_runs_nothing(params):
     assert led.to_json()["assumptions"] == []
 
 
-@pytest.mark.parametrize("ranges, key, what", [
-    ({"reservoir_seals": {"friction_coefficient": PlausibleRange(0.2, 0.3, "x")}},
-     "assumptions.reservoir_seals.friction_coefficient", "excludes the nominal"),
-    ({"reservoir_seals": {"friction_coefficient": PlausibleRange(-0.1, 0.3, "x")}},
-     "assumptions.reservoir_seals.friction_coefficient", "not a valid value"),
-    ({"accumulator": {"charging_temperature": PlausibleRange(-10.0, 300.0, "x")}},
-     "assumptions.accumulator.charging_temperature", "not a valid value"),
-    ({"reservoirs": {"stroke": PlausibleRange(0.0, 1.0, "x")}},
-     "assumptions.reservoirs", "unknown simulation section"),
-    ({"reservoir": {"strokes": PlausibleRange(0.0, 1.0, "x")}},
-     "assumptions.reservoir.strokes", "unknown parameter"),
-    ({"relief_valve": {"area_law": PlausibleRange(0.0, 1.0, "x")}},
-     "assumptions.relief_valve.area_law", "a choice has no range"),
+@pytest.mark.parametrize("name, low, high, what", [
+    ("reservoir_seals.friction_coefficient", 0.2, 0.3, "excludes the nominal"),
+    ("reservoir_seals.friction_coefficient", -0.1, 0.3, "not a valid value"),
+    ("accumulator.charging_temperature", -10.0, 300.0, "not a valid value"),
+    ("relief_valve.area_law", 0.0, 1.0, "a choice has no range"),
 ])
-def test_bad_ranges_are_refused_naming_the_key(params, ranges, key, what):
+def test_bad_ranges_are_refused_naming_the_key(params, name, low, high, what):
+    ranges = {ParameterKey.parse(name): PlausibleRange(low, high, "x")}
     with pytest.raises(InputError, match=what) as exc:
         run_ledger(params, ranges, step_train(0.05))
+    assert exc.value.key == f"assumptions.{name}"
+
+
+@pytest.mark.parametrize("name, key, what", [
+    ("reservoirs.stroke", "simulation.reservoirs", "unknown simulation section"),
+    ("reservoir.strokes", "simulation.reservoir.strokes", "unknown parameter"),
+])
+def test_an_unknown_parameter_cannot_be_given_a_range(name, key, what):
+    """The typed key refuses it where it is made (a design file's [assumptions] names its
+    own key: tests/test_cli_verdicts.py)."""
+    with pytest.raises(InputError, match=what) as exc:
+        ParameterKey.parse(name)
     assert exc.value.key == key
 
 
@@ -160,7 +173,7 @@ def test_default_ranges_of_the_thesis_circuit(params):
     """The ranges a circuit built without a design carries: its assumed defaults (the seals'
     among them), not its catalogue or requirement values."""
     rng = default_ranges(params)
-    assert set(rng["reservoir_seals"]) >= {"friction_coefficient", "contact_width",
-                                           "squeeze_stress", "presliding_displacement"}
-    assert "piston_mass" not in rng.get("reservoir", {})  # set by the design, not a default
-    assert "servo_valve" in rng and "leakage_reference_viscosity" in rng["servo_valve"]
+    assert {k.field for k in rng if k.section == "reservoir_seals"} >= {
+        "friction_coefficient", "contact_width", "squeeze_stress", "presliding_displacement"}
+    assert ParameterKey("reservoir", "piston_mass") not in rng  # set by the design
+    assert ParameterKey("servo_valve", "leakage_reference_viscosity") in rng

@@ -210,6 +210,8 @@ def test_a_design_stores_its_assumptions(design):
         low="4 mm"), "assumptions.reservoir_seals.contact_width"),
     (lambda d: d["assumptions"]["reservoir_seals"]["contact_width"].pop("reason"),
      "assumptions.reservoir_seals.contact_width"),
+    (lambda d: d["assumptions"].setdefault("reservoir", {}).update(
+        strokes={"low": "1 m", "high": "2 m", "reason": "x"}), "assumptions.reservoir.strokes"),
     (lambda d: d["simulation"].setdefault("reservoir_seals", {}).update(
         friction_coefficient=-0.1), "simulation.reservoir_seals.friction_coefficient"),
     (lambda d: d["simulation"]["accumulator"].update(charging_temperature="-300 degC"),

@@ -96,7 +96,7 @@ def test_a_data_sheet_value_with_its_source_is_accepted(design: Path, tmp_path: 
     ok.write_text(tomli_w.dumps(doc))
     loaded = load_design(ok)
     assert ParameterKey("relief_valve", "spring_stiffness") not in loaded.estimated
-    assert "spring_stiffness" not in loaded.assumptions["relief_valve"]
+    assert ParameterKey("relief_valve", "spring_stiffness") not in loaded.assumptions
     assert loaded.simulation["relief_valve"]["spring_stiffness"] == pytest.approx(1e5)
 
 

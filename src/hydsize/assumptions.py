@@ -141,7 +141,7 @@ def _badness(r: RunResult, verdict: str) -> float:
 
 
 def run_ledger(circuit: CircuitParameters,
-               ranges: Mapping[str, Mapping[str, PlausibleRange]], scenario: Scenario, *,
+               ranges: Mapping[ParameterKey, PlausibleRange], scenario: Scenario, *,
                limits: VerificationLimits | None = None, duration: float | None = None,
                initial: str = "equilibrium", load_force: float | None = None,
                rtol: float = DEFAULT_RTOL, executor: Any = None, jobs: int | None = None,
@@ -154,8 +154,10 @@ def run_ledger(circuit: CircuitParameters,
     circuit : CircuitParameters
         The nominal design (SI).
     ranges : mapping
-        section → field → :class:`~hydsize.components._param.PlausibleRange` of every assumed
-        parameter (``Assembled.ranges``, or a design file's ``[assumptions]``).
+        :class:`~hydsize.simulation.parameters.ParameterKey` →
+        :class:`~hydsize.components._param.PlausibleRange` of every assumed parameter (a
+        design file's ``[assumptions]``, ``LoadedDesign.assumptions``;
+        :func:`~hydsize.simulation.parameters.default_ranges` for a circuit alone).
     scenario, limits, duration, initial, load_force, rtol
         As :func:`hydsize.simulation.simulate` (every run alike).
     executor, jobs

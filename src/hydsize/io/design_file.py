@@ -159,8 +159,8 @@ class LoadedDesign:
     #: the plausible range of every ``[simulation]`` value the provenance marks ESTIMATED
     #: (recomputed from the part's data by the same rule), by parameter
     estimated: dict[ParameterKey, PlausibleRange] = field(default_factory=dict)
-    #: ``[assumptions]``: section → field → plausible range (SI) of every assumed parameter
-    assumptions: dict[str, dict[str, PlausibleRange]] = field(default_factory=dict)
+    #: ``[assumptions]``: the plausible range (SI) of every assumed parameter, by parameter
+    assumptions: dict[ParameterKey, PlausibleRange] = field(default_factory=dict)
 
     def circuit(self) -> CircuitParameters:
         """The simulation parameters (docs/model.md §3.9) of ``[simulation.*]``.
@@ -311,12 +311,12 @@ def estimated_ranges(provenance: Any, parts: Mapping[str, Part],
 
 
 def _assumptions(table: Any, units: Mapping[tuple[str, str], str],
-                 file: str) -> dict[str, dict[str, PlausibleRange]]:
+                 file: str) -> dict[ParameterKey, PlausibleRange]:
     """``[assumptions.<sec>] field = {low = "…", high = "…", reason = "…"}`` → SI ranges;
     every error names ``assumptions.<sec>.<field>``."""
     if not isinstance(table, Mapping):
         raise DesignError("must be a table", file=file, key="assumptions")
-    out: dict[str, dict[str, PlausibleRange]] = {}
+    out: dict[ParameterKey, PlausibleRange] = {}
     for sec, fields in table.items():
         if not isinstance(fields, Mapping):
             raise DesignError("must be a table", file=file, key=f"assumptions.{sec}")
@@ -338,7 +338,7 @@ def _assumptions(table: Any, units: Mapping[tuple[str, str], str],
             if lo > hi:
                 raise DesignError("the range is reversed", file=file, key=key,
                                   value=[entry["low"], entry["high"]], expected="low ≤ high")
-            out.setdefault(str(sec), {})[str(fld)] = PlausibleRange(lo, hi, reason)
+            out[ParameterKey(str(sec), str(fld))] = PlausibleRange(lo, hi, reason)
     return out
 
 

@@ -382,19 +382,19 @@ def default_plausible(section: str, name: str) -> PlausibleRange | None:
     return None
 
 
-def default_ranges(p: CircuitParameters) -> dict[str, dict[str, PlausibleRange]]:
-    """The plausible range of every parameter of ``p`` that holds its assumed default
-    (section → field → range): the assumption ledger's ranges of a circuit built without a
-    design (``thesis_as_built_parameters()``, the API); a design's own are
-    ``Assembled.ranges`` and its file's ``[assumptions]``."""
-    out: dict[str, dict[str, PlausibleRange]] = {}
+def default_ranges(p: CircuitParameters) -> dict[ParameterKey, PlausibleRange]:
+    """The plausible range of every parameter of ``p`` that holds its assumed default, by
+    parameter: the assumption ledger's ranges of a circuit built without a design
+    (``thesis_as_built_parameters()``, the API); a design's own are its file's
+    ``[assumptions]`` (``LoadedDesign.assumptions``)."""
+    out: dict[ParameterKey, PlausibleRange] = {}
     for sec, cls in SECTIONS.items():
         obj = getattr(p, sec)
         for f in dataclasses.fields(cls):
             rng = _field_meta(sec, f).get("plausible")
             if rng is not None and f.default is not dataclasses.MISSING \
                     and float(getattr(obj, f.name)) == float(f.default):
-                out.setdefault(sec, {})[f.name] = rng
+                out[ParameterKey(sec, f.name)] = rng
     return out
 
 
@@ -426,50 +426,41 @@ class Assumption:
 
 
 def assumed_parameters(circuit: CircuitParameters,
-                       ranges: Mapping[str, Mapping[str, PlausibleRange]], *,
+                       ranges: Mapping[ParameterKey, PlausibleRange], *,
                        file: str | None = None) -> tuple[Assumption, ...]:
     """The assumption ledger's parameters (hydsize.assumptions): every range of ``ranges``
-    (section → field → range) with ``circuit``'s nominal value, checked.
+    (by parameter, in their order) with ``circuit``'s nominal value, checked.
 
     Raises
     ------
     InputError
-        Naming ``assumptions.<section>.<field>``: an unknown section or parameter, a choice
-        parameter (its options are model choices, not a range), a range that excludes the
-        nominal value, or an end the parameter refuses (a negative friction, a temperature
-        below absolute zero, …).
+        Naming ``assumptions.<section>.<field>``: a choice parameter (its options are model
+        choices, not a range), a range that excludes the nominal value, or an end the
+        parameter refuses (a negative friction, a temperature below absolute zero, …).
     """
     out = []
-    for sec, fields in ranges.items():
-        if sec not in SECTIONS:
-            raise InputError("unknown simulation section", file=file, key=f"assumptions.{sec}",
-                             expected="one of " + ", ".join(SECTIONS))
-        obj = getattr(circuit, sec)
-        known = {f.name: f for f in dataclasses.fields(obj)}
-        for fld, rng in fields.items():
-            key = f"assumptions.{sec}.{fld}"
-            if fld not in known:
-                raise InputError("unknown parameter", file=file, key=key,
-                                 expected="a parameter of [simulation." + sec + "]")
-            if choice_field(sec, fld) is not None:
-                raise InputError("a choice has no range", file=file, key=key,
-                                 expected="a numeric parameter")
-            nominal = float(getattr(obj, fld))
-            unit = str(known[fld].metadata.get("unit", ""))
-            if not rng.contains(nominal):
-                raise InputError("the range excludes the nominal value", file=file, key=key,
-                                 value=f"[{rng.low:g}, {rng.high:g}] {unit}",
-                                 expected=f"a range containing the design's {nominal:g} {unit}",
-                                 hint=f"Widen the range to the value, or remove {key} if the "
-                                      f"value is no longer an assumption (its [provenance."
-                                      f"{sec}] names its source)")
-            for end in (rng.low, rng.high):
-                try:
-                    circuit.replace(**{sec: {fld: end}})
-                except ParameterError as exc:
-                    raise InputError(f"an end of the range is not a valid value ({exc})",
-                                     file=file, key=key, value=end) from None
-            out.append(Assumption(sec, fld, nominal, rng.low, rng.high, rng.reason, unit))
+    for assumed, rng in ranges.items():
+        key = f"assumptions.{assumed}"
+        if assumed.choices is not None:
+            raise InputError("a choice has no range", file=file, key=key,
+                             expected="a numeric parameter")
+        nominal = circuit.value(assumed)
+        unit = assumed.unit
+        if not rng.contains(nominal):
+            raise InputError("the range excludes the nominal value", file=file, key=key,
+                             value=f"[{rng.low:g}, {rng.high:g}] {unit}",
+                             expected=f"a range containing the design's {nominal:g} {unit}",
+                             hint=f"Widen the range to the value, or remove {key} if the "
+                                  f"value is no longer an assumption (its [provenance."
+                                  f"{assumed.section}] names its source)")
+        for end in (rng.low, rng.high):
+            try:
+                circuit.with_values({assumed: end})
+            except ParameterError as exc:
+                raise InputError(f"an end of the range is not a valid value ({exc})",
+                                 file=file, key=key, value=end) from None
+        out.append(Assumption(assumed.section, assumed.field, nominal, rng.low, rng.high,
+                              rng.reason, unit))
     return tuple(out)
 
 
