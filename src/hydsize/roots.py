@@ -25,6 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 
 _EPS = float(np.finfo(float).eps)
+#: A residual this many times ``ftol`` is accepted as converged when round-off stops
+#: Newton's method (no step changes x, or none lowers ‖r‖).
+_ROUND_OFF_FACTOR = 1e3
 
 
 def brentq(f: Callable[[float], float], a: float, b: float, *, xtol: float = 2e-12,
@@ -131,14 +134,19 @@ def newton(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, *, ftol: flo
                 break
             lam *= 0.5
         else:  # no step lowers ‖r‖: converged to round-off if r is already that small
-            ok = bool(np.max(np.abs(r)) <= 1e3 * ftol)
+            ok = _at_round_off(r, ftol)
             return RootResult(x, ok, "line search failed" + (" at round-off" if ok else ""),
                               "newton")
         if np.all(np.abs(x_new - x) <= 1e-15 * (1.0 + np.abs(x))):
-            ok = bool(np.max(np.abs(r_new)) <= 1e3 * ftol)
+            ok = _at_round_off(r_new, ftol)
             return RootResult(x_new, ok, "step below round-off", "newton")
         x, r = x_new, r_new
     return RootResult(x, False, f"no convergence in {max_iter} Newton iterations", "newton")
+
+
+def _at_round_off(r: np.ndarray, ftol: float) -> bool:
+    """Whether a residual Newton cannot lower further is small enough to accept."""
+    return bool(np.max(np.abs(r)) <= _ROUND_OFF_FACTOR * ftol)
 
 
 def solve_root(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray,
