@@ -251,7 +251,8 @@ class ParameterKey:
     @property
     def unit(self) -> str:
         """The SI unit of the stored float (``"1"`` for a choice's index)."""
-        f = next(f for f in dataclasses.fields(SECTIONS[self.section]) if f.name == self.field)
+        f = _field_named(self.section, self.field)
+        assert f is not None  # checked when the key was made
         return str(_field_meta(self.section, f).get("unit", "1"))
 
     @property
@@ -351,15 +352,18 @@ def _field_meta(section: str, f: dataclasses.Field) -> dict[str, Any]:
     return md
 
 
-def choice_field(section: str, name: str) -> tuple[str, ...] | None:
-    """The option names of ``section.name`` if it is a choice parameter, else None."""
+def _field_named(section: str, name: str) -> dataclasses.Field[Any] | None:
+    """The dataclass field ``section.name`` of :data:`SECTIONS`, None if there is none."""
     cls = SECTIONS.get(section)
     if cls is None:
         return None
-    for f in dataclasses.fields(cls):
-        if f.name == name:
-            return choice_names(f)
-    return None
+    return next((f for f in dataclasses.fields(cls) if f.name == name), None)
+
+
+def choice_field(section: str, name: str) -> tuple[str, ...] | None:
+    """The option names of ``section.name`` if it is a choice parameter, else None."""
+    f = _field_named(section, name)
+    return None if f is None else choice_names(f)
 
 
 def choice_label(section: str, name: str, value: float) -> str | float:
@@ -373,13 +377,8 @@ def choice_label(section: str, name: str, value: float) -> str | float:
 def default_plausible(section: str, name: str) -> PlausibleRange | None:
     """The plausible range of ``section.name``'s default when that default is an assumption
     (``param(..., plausible=...)``), else None."""
-    cls = SECTIONS.get(section)
-    if cls is None:
-        return None
-    for f in dataclasses.fields(cls):
-        if f.name == name:
-            return _field_meta(section, f).get("plausible")
-    return None
+    f = _field_named(section, name)
+    return None if f is None else _field_meta(section, f).get("plausible")
 
 
 def default_ranges(p: CircuitParameters) -> dict[ParameterKey, PlausibleRange]:
