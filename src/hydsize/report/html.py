@@ -19,7 +19,7 @@ import datetime as _dt
 import math
 import platform
 import re
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -153,16 +153,12 @@ class Report:
         them: ``role.criterion`` of the chosen parts, ``section.check`` of the others."""
         out: list[str] = []
         for sec in self.sections:
-            for table in sec.tables:
-                col = table.status_column
-                if col is None:
-                    continue
-                for row in table.rows:
-                    if sec.key == "selection":
-                        if row[0].startswith("► "):
-                            out += _chosen_criteria(table, row, col, "FAIL")
-                    elif row[col] == "FAIL":
-                        out.append(f"{sec.key}.{row[0]}")
+            for table, row, col in _status_rows(sec):
+                if sec.key == "selection":
+                    if row[0].startswith("► "):
+                        out += _chosen_criteria(table, row, col, "FAIL")
+                elif row[col] == "FAIL":
+                    out.append(f"{sec.key}.{row[0]}")
         return list(dict.fromkeys(out))
 
     def unknown(self) -> list[str]:
@@ -171,27 +167,32 @@ class Report:
         out: list[str] = []
         for sec in self.sections:
             found = False
-            for table in sec.tables:
-                col = table.status_column
-                if col is None:
-                    continue
-                for row in table.rows:
-                    if sec.key == "selection":
-                        if not row[0].startswith("► "):  # a candidate, not the chosen part
-                            continue
-                        # each unknown criterion of the chosen part (whatever its overall
-                        # result), named as size and check name it
-                        named = _chosen_criteria(table, row, col, "unknown")
-                        if not named and row[col] == "unknown":
-                            named = [f"selection.{row[1]}"]
-                        out += named
-                        found = found or bool(named)
-                    elif row[col] == "unknown":
-                        out.append(f"{sec.key}.{row[0]}")
-                        found = True
+            for table, row, col in _status_rows(sec):
+                if sec.key == "selection":
+                    if not row[0].startswith("► "):  # a candidate, not the chosen part
+                        continue
+                    # each unknown criterion of the chosen part (whatever its overall
+                    # result), named as size and check name it
+                    named = _chosen_criteria(table, row, col, "unknown")
+                    if not named and row[col] == "unknown":
+                        named = [f"selection.{row[1]}"]
+                    out += named
+                    found = found or bool(named)
+                elif row[col] == "unknown":
+                    out.append(f"{sec.key}.{row[0]}")
+                    found = True
             if sec.verdict == "unknown" and not found:
                 out.append(sec.key)
         return out
+
+
+def _status_rows(section: Section) -> Iterator[tuple[Table, list[str], int]]:
+    """Each row of ``section``'s tables that have a status column, with its table and the
+    column's index."""
+    for table in section.tables:
+        if table.status_column is not None:
+            for row in table.rows:
+                yield table, row, table.status_column
 
 
 def _chosen_criteria(table: Table, row: list[str], col: int, status: str) -> list[str]:
